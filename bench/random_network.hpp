@@ -58,7 +58,8 @@ struct RandomModel {
 };
 
 /// A random label of mean size `l`; when `must_contain` is given it is the forced base relation.
-inline temporal::Relation random_label(Rng& rng, double l, LabelModel model, const temporal::Base* must_contain = nullptr) {
+inline temporal::Relation random_label(Rng& rng, double l, LabelModel model,
+                                       const temporal::Base* must_contain = nullptr) {
   using temporal::Base;
   using temporal::Relation;
   const int bases = temporal::base_count;
@@ -99,7 +100,8 @@ using Intervals = std::vector<std::pair<int, int>>;
 /// As random_network, but every label contains the relation of one hidden scenario (random
 /// intervals with endpoints among n points, so that equal endpoints occur): the network is
 /// consistent. The scenario's intervals are stored in `hidden` if given.
-inline temporal::Network random_consistent_network(const RandomModel& m, std::uint64_t seed, Intervals* hidden = nullptr) {
+inline temporal::Network random_consistent_network(const RandomModel& m, std::uint64_t seed,
+                                                   Intervals* hidden = nullptr) {
   Rng rng(seed);
   const auto points = static_cast<std::uint32_t>(m.n);
   Intervals intervals(m.n);
@@ -113,7 +115,9 @@ inline temporal::Network random_consistent_network(const RandomModel& m, std::ui
   for (temporal::NodeId i = 0; i < m.n; ++i) {
     for (temporal::NodeId j = i + 1; j < m.n; ++j) {
       if (!rng.chance(p)) continue;
-      temporal::Base truth = temporal::relate(intervals[i].first, intervals[i].second, intervals[j].first, intervals[j].second);
+      const auto [x1, x2] = intervals[i];
+      const auto [y1, y2] = intervals[j];
+      const temporal::Base truth = temporal::relate(x1, x2, y1, y2);
       net.set(i, j, random_label(rng, m.label_size, LabelModel::nebel, &truth));
     }
   }

@@ -28,13 +28,13 @@ using Clock = std::chrono::steady_clock;
 
 /// Options of this program (its own flags, read before Google Benchmark's).
 struct Options {
-  std::size_t batch = 20;                 ///< networks per search benchmark, seeds 1 … batch
-  std::uint64_t max_nodes = 2'000'000;    ///< search-node limit per network
-  std::int64_t timeout_ms = 20'000;       ///< time limit per network
-  bool phase_transition = false;
+  std::size_t batch = 20;                // networks per search benchmark: seeds 1 … batch
+  std::uint64_t max_nodes = 10'000'000;  // search-node limit per network
+  std::int64_t timeout_ms = 10'000;      // time limit per network
+  bool phase_transition = false;         // run the phase-transition table instead
   std::size_t pt_n = 100;
   std::size_t pt_seeds = 100;
-  double pt_from = 6.0, pt_to = 16.0, pt_step = 0.5;
+  double pt_from = 7.0, pt_to = 14.0, pt_step = 0.5;
 };
 
 Options options;
@@ -57,11 +57,14 @@ std::vector<Network> batch_of(const RandomModel& model, std::size_t count) {
   return nets;
 }
 
-double median(std::vector<double> v) {
+// The q-quantile (0 ≤ q ≤ 1) of v, interpolating between neighbours; 0 for no values.
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2;
+  double at = q * static_cast<double>(v.size() - 1);
+  auto lo = static_cast<std::size_t>(at);
+  std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
 }
 
 // --- composition -----------------------------------------------------------------------------
@@ -168,8 +171,9 @@ void search(benchmark::State& state, RandomModel model) {
   state.counters["consistent"] = benchmark::Counter(static_cast<double>(consistent), per_run);
   state.counters["unknown"] = static_cast<double>(unknown);
   state.counters["nodes"] = benchmark::Counter(static_cast<double>(nodes), per_run);
-  state.counters["median_ms"] = median(times) * 1e3;
-  state.counters["max_ms"] = times.empty() ? 0 : *std::max_element(times.begin(), times.end()) * 1e3;
+  state.counters["median_ms"] = quantile(times, 0.5) * 1e3;
+  state.counters["p90_ms"] = quantile(times, 0.9) * 1e3;
+  state.counters["max_ms"] = quantile(times, 1.0) * 1e3;
 }
 
 // --- assertion and retraction ------------------------------------------------------------------
@@ -218,14 +222,17 @@ void add_then_retract(benchmark::State& state) {
 
 // --- the phase transition ----------------------------------------------------------------------
 
-// For d in [from, to]: the share of consistent A(n, d, 6.5) networks over a batch of seeds.
+// For d in [from, to]: the share of consistent A(n, d, 6.5) networks over a batch of seeds, and
+// where that share crosses one half (by linear interpolation between the two d around it).
 int phase_transition() {
   SearchLimits limits = search_limits();
-  std::printf("phase transition of A(%zu, d, 6.5): %zu networks per d, limits %llu nodes / %lld ms\n", options.pt_n,
-              options.pt_seeds, static_cast<unsigned long long>(options.max_nodes),
+  std::printf("phase transition of A(%zu, d, 6.5): %zu networks per d (seeds 1..%zu), limits %llu nodes, %lld ms\n",
+              options.pt_n, options.pt_seeds, options.pt_seeds, static_cast<unsigned long long>(options.max_nodes),
               static_cast<long long>(options.timeout_ms));
-  std::printf("%6s %11s %11s %8s %12s %12s %12s\n", "d", "consistent", "pc-refuted", "unknown", "median ms", "max ms",
-              "median nodes");
+  std::printf("%6s %11s %11s %8s %11s %11s %11s %13s\n", "d", "consistent", "pc-refuted", "unknown", "median ms",
+              "p90 ms", "max ms", "median nodes");
+  double last_d = 0, last_share = 1;
+  bool crossed = false;
   for (double d = options.pt_from; d <= options.pt_to + 1e-9; d += options.pt_step) {
     RandomModel model{options.pt_n, d, 6.5};
     std::size_t consistent = 0, by_pc = 0, unknown = 0;
@@ -241,9 +248,16 @@ int phase_transition() {
       by_pc += r.verdict == Verdict::inconsistent && r.stats.nodes == 0 ? 1 : 0;
     }
     auto share = [&](std::size_t k) { return static_cast<double>(k) / static_cast<double>(options.pt_seeds); };
-    std::printf("%6.2f %11.2f %11.2f %8zu %12.3f %12.3f %12.0f\n", d, share(consistent), share(by_pc), unknown,
-                median(times) * 1e3, *std::max_element(times.begin(), times.end()) * 1e3, median(nodes));
+    std::printf("%6.2f %11.2f %11.2f %8zu %11.3f %11.3f %11.3f %13.0f\n", d, share(consistent), share(by_pc), unknown,
+                quantile(times, 0.5) * 1e3, quantile(times, 0.9) * 1e3, quantile(times, 1.0) * 1e3,
+                quantile(nodes, 0.5));
     std::fflush(stdout);
+    if (!crossed && share(consistent) < 0.5 && d > options.pt_from) {
+      double at = last_d + (last_share - 0.5) / (last_share - share(consistent)) * (d - last_d);
+      std::printf("       (half of the networks are consistent at d = %.2f)\n", at);
+      crossed = true;
+    }
+    last_d = d, last_share = share(consistent);
   }
   return 0;
 }
@@ -274,7 +288,9 @@ void register_benchmarks() {
   search_one(200, 9.5, "decide/A(200,9.5,6.5)");
   search_one(500, 9.5, "decide/A(500,9.5,6.5)");
   search_one(100, 11, "decide/A(100,11,6.5)");
-  benchmark::RegisterBenchmark("assertions/add_then_retract/100", add_then_retract)->UseManualTime()->Unit(kMillisecond);
+  benchmark::RegisterBenchmark("assertions/add_then_retract/100", add_then_retract)
+      ->UseManualTime()
+      ->Unit(kMillisecond);
 }
 
 // Reads and removes this program's own flags (`--name=value`); the rest go to Google Benchmark.
@@ -326,8 +342,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   char limits[64];
-  std::snprintf(limits, sizeof limits, "%llu nodes, %lld ms per network", static_cast<unsigned long long>(options.max_nodes),
-                static_cast<long long>(options.timeout_ms));
+  std::snprintf(limits, sizeof limits, "%llu nodes, %lld ms per network",
+                static_cast<unsigned long long>(options.max_nodes), static_cast<long long>(options.timeout_ms));
   benchmark::AddCustomContext("search limits", limits);
   benchmark::AddCustomContext("search batch", std::to_string(options.batch) + " networks (seeds 1..batch)");
   benchmark::RunSpecifiedBenchmarks();

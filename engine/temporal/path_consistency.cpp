@@ -26,9 +26,9 @@ constexpr std::array<std::uint8_t, 1U << base_count> label_weights() {
   return w;
 }
 
-constexpr std::array<std::uint8_t, 1U << base_count> label_weight = label_weights();
+constexpr std::array<std::uint8_t, 1U << base_count> weights = label_weights();
 
-// Four labels as the 16-bit lanes of a word, to find the k worth revising four at a time.
+// Four labels as the 16-bit lanes of a word, to skip four k at a time where nothing can change.
 static_assert(sizeof(Relation) == sizeof(Relation::Bits) && sizeof(Relation::Bits) == 2);
 constexpr NodeId lanes = 4;
 inline std::uint64_t load_lanes(const Relation* r) {
@@ -36,31 +36,23 @@ inline std::uint64_t load_lanes(const Relation* r) {
   std::memcpy(&x, r, sizeof x);
   return x;
 }
-// Bit 16·l + 15 is set iff lane l of a and b is not universal in both: a triangle with two
-// universal sides teaches nothing, and most of a sparse row is universal. (Labels have 13 bits,
-// so adding 0x7FFF carries into bit 15 of a lane exactly when the lane is non-zero.)
-inline std::uint64_t revisable_lanes(std::uint64_t a, std::uint64_t b) {
+// True unless every lane of a and of b is universal: a triangle with two universal sides teaches
+// nothing, and most of a sparse row is universal.
+inline bool revisable(std::uint64_t a, std::uint64_t b) {
   constexpr std::uint64_t all = 0x1FFF'1FFF'1FFF'1FFFULL;
-  std::uint64_t t = (a & b) ^ all;
-  return (t + 0x7FFF'7FFF'7FFF'7FFFULL) & 0x8000'8000'8000'8000ULL;
+  return (a & b) != all;
 }
-// The lane (0 … 3, in memory order) of the lowest bit set in a revisable_lanes mask.
-inline NodeId lane_of(std::uint64_t m) {
-  auto lane = static_cast<NodeId>(std::countr_zero(m) / 16);
-  if constexpr (std::endian::native == std::endian::big) lane = lanes - 1 - lane;
-  return lane;
-}
-// The same mask for the last `count` < 4 labels of a row (lanes in memory order).
-inline std::uint64_t revisable_tail(const Relation* a, const Relation* b, NodeId count) {
-  std::uint64_t m = 0;
+// The same for the last `count` < 4 labels of a row.
+inline bool revisable_tail(const Relation* a, const Relation* b, NodeId count) {
   for (NodeId l = 0; l < count; ++l) {
-    NodeId lane = std::endian::native == std::endian::big ? lanes - 1 - l : l;
-    if (!(a[l] & b[l]).is_universal()) m |= std::uint64_t{0x8000} << (16 * lane);
+    if (!(a[l] & b[l]).is_universal()) return true;
   }
-  return m;
+  return false;
 }
 
 }  // namespace
+
+int label_weight(Relation r) { return weights[r.bits()]; }
 
 void Trail::undo_to(Network& net, std::size_t mark) {
   while (entries_.size() > mark) {
@@ -80,7 +72,7 @@ void PathConsistency::reset(std::size_t n) {
 void PathConsistency::push(NodeId i, NodeId j, Relation label) {
   if (i > j) std::swap(i, j);
   std::uint8_t& q = queued_[i * n_ + j];
-  const std::size_t w = label_weight[label.bits()];
+  const std::size_t w = weights[label.bits()];
   if (q != 0 && q <= w + 1) return;  // already queued, at this weight or lighter
   q = static_cast<std::uint8_t>(w + 1);
   buckets_[w].emplace_back(i, j);
@@ -112,7 +104,7 @@ PcOutcome PathConsistency::enforce(Network& net, Trail* trail) {
       Relation r = net.get(i, j);
       if (r.is_empty()) {
         abandon();
-        return {false, {i, j}};
+        return {false, {i, j}, {i, j}};
       }
       if (!r.is_universal()) push(i, j, r);
     }
@@ -128,7 +120,8 @@ PcOutcome PathConsistency::propagate(Network& net, std::span<const Edge> changed
     Relation r = net.get(i, j);
     if (r.is_empty()) {
       abandon();
-      return {false, {std::min(i, j), std::max(i, j)}};
+      const Edge e{std::min(i, j), std::max(i, j)};
+      return {false, e, e};
     }
     push(i, j, r);
   }
@@ -152,7 +145,7 @@ PcOutcome PathConsistency::run(Network& net, Trail* trail) {
   Change* const changes = changes_.data();
   std::uint64_t revisions = 0, pops = 0, narrowings = 0;  // in registers; added to stats_ at the end
   Edge e;
-  Edge failed{0, 0};
+  Edge failed{0, 0}, via{0, 0};
   bool ok = true;
   while (ok && pop(e)) {
     auto [i, j] = e;
@@ -163,40 +156,39 @@ PcOutcome PathConsistency::run(Network& net, Trail* trail) {
     if (rij.is_universal()) continue;  // r ∘ universal is universal: nothing to learn
     const CompositionTable::Left ij = table.left(rij);
     const CompositionTable::Left ji = table.left(rij.converse());
-    // Revises the triangles (i, j, k) four k at a time, skipping those with two universal
-    // sides. k = i and k = j need no exclusion: with `=` on the diagonal they change nothing.
-    // Only rows i and j are read and written here; the converse entries (in rows k), the trail
-    // and the queue are brought up to date after the row, so the loop makes no calls.
+    // Revises the triangles (i, j, k) four k at a time, skipping groups in which every triangle
+    // has two universal sides. k = i and k = j need no exclusion: with `=` on the diagonal they
+    // change nothing. Only rows i and j are read and written here; the converse entries (in
+    // rows k), the trail and the queue are brought up to date after the row, so the loop makes
+    // no calls.
     std::size_t changed = 0;
     for (NodeId k0 = 0; ok && k0 < n; k0 += lanes) {
-      std::uint64_t m = k0 + lanes <= n ? revisable_lanes(load_lanes(ri + k0), load_lanes(rj + k0))
-                                        : revisable_tail(ri + k0, rj + k0, n - k0);
-      for (; m; m &= m - 1) {
-        const NodeId k = k0 + lane_of(m);
-        // R(i,k) ⊆ R(i,j) ∘ R(j,k)
-        if (const Relation rjk = rj[k]; !rjk.is_universal()) {
-          ++revisions;
-          const Relation old = ri[k], now = old & ij(rjk);
-          if (now != old) {
-            ri[k] = now;
-            changes[changed++] = {i, k, old};
-            if (now.is_empty()) {
-              failed = {std::min(i, k), std::max(i, k)}, ok = false;
-              break;
-            }
+      if (k0 + lanes <= n ? !revisable(load_lanes(ri + k0), load_lanes(rj + k0))
+                          : !revisable_tail(ri + k0, rj + k0, n - k0)) {
+        continue;
+      }
+      const NodeId end = std::min(k0 + lanes, n);
+      for (NodeId k = k0; k < end; ++k) {
+        // R(i,k) ⊆ R(i,j) ∘ R(j,k), then R(j,k) ⊆ R(j,i) ∘ R(i,k) with the new R(i,k); both
+        // composed without testing for a universal operand (r ∘ universal is universal, so
+        // nothing changes then): the test would be a branch mispredicted on dense rows.
+        const Relation rjk = rj[k], old_ik = ri[k];
+        const Relation rik = old_ik & ij(rjk);
+        revisions += (rjk.is_universal() ? 0 : 1) + (rik.is_universal() ? 0 : 1);
+        if (rik != old_ik) {
+          ri[k] = rik;
+          changes[changed++] = {i, k, old_ik};
+          if (rik.is_empty()) {
+            failed = {std::min(i, k), std::max(i, k)}, via = e, ok = false;
+            break;
           }
         }
-        // R(j,k) ⊆ R(j,i) ∘ R(i,k)
-        if (const Relation rik = ri[k]; !rik.is_universal()) {
-          ++revisions;
-          const Relation old = rj[k], now = old & ji(rik);
-          if (now != old) {
-            rj[k] = now;
-            changes[changed++] = {j, k, old};
-            if (now.is_empty()) {
-              failed = {std::min(j, k), std::max(j, k)}, ok = false;
-              break;
-            }
+        if (const Relation now = rjk & ji(rik); now != rjk) {
+          rj[k] = now;
+          changes[changed++] = {j, k, rjk};
+          if (now.is_empty()) {
+            failed = {std::min(j, k), std::max(j, k)}, via = e, ok = false;
+            break;
           }
         }
       }
@@ -215,7 +207,7 @@ PcOutcome PathConsistency::run(Network& net, Trail* trail) {
   stats_.narrowings += narrowings;
   if (ok) return {};
   abandon();
-  return {false, failed};
+  return {false, failed, via};
 }
 
 PcOutcome enforce_path_consistency(Network& net) {

@@ -17,7 +17,14 @@ using Edge = std::pair<NodeId, NodeId>;
 /// Old labels of changed pairs, in change order; undoing restores them newest first.
 class Trail {
  public:
+  struct Entry {
+    NodeId i, j;
+    Relation old;
+  };
+
   void record(NodeId i, NodeId j, Relation old) { entries_.push_back({i, j, old}); }
+  /// Every recorded change, oldest first: those from a mark on came after it.
+  [[nodiscard]] std::span<const Entry> entries() const { return entries_; }
   [[nodiscard]] std::size_t mark() const { return entries_.size(); }
   /// Restores every label changed since `mark` and forgets those entries.
   void undo_to(Network& net, std::size_t mark);
@@ -25,17 +32,21 @@ class Trail {
   void forget() { entries_.clear(); }
 
  private:
-  struct Entry {
-    NodeId i, j;
-    Relation old;
-  };
   std::vector<Entry> entries_;
 };
 
 struct PcOutcome {
   bool consistent = true;  ///< false if some label became empty
   Edge empty_edge{0, 0};   ///< the first pair found empty, when inconsistent
+  /// When inconsistent: the queued pair whose triangle emptied empty_edge (the third side is
+  /// the remaining pair of those three nodes); empty_edge itself if it was empty on entry.
+  Edge via{0, 0};
 };
+
+/// The weight the propagation queue orders by: the sum of base-relation weights (the table GQR
+/// ships for Allen's calculus), from 1 for `=` to 35 for the universal relation; 0 when empty.
+/// Lighter labels are more restrictive.
+[[nodiscard]] int label_weight(Relation r);
 
 struct PcStats {
   std::uint64_t edges_processed = 0;  ///< queue pops

@@ -1,8 +1,9 @@
 // Backtracking search for a consistent scenario. Each search node picks a label outside ORD-Horn,
-// tries its ORD-Horn parts in turn and propagates; once every label is ORD-Horn, path consistency
-// has decided consistency, and a scenario is read off by fixing labels one base at a time.
+// splits it and propagates; once every label is ORD-Horn, path consistency has decided
+// consistency, and a scenario is read off by fixing labels one base at a time.
 #include "aip/temporal/search.hpp"
 
+#include <array>
 #include <optional>
 
 #include "aip/temporal/subclass.hpp"
@@ -30,8 +31,9 @@ bool SearchBudget::spend() {
     return false;
   }
   --nodes_left_;
-  // Reading the clock costs more than a node: look every 256 nodes.
-  if (timed_ && (nodes_left_ & 0xFFU) == 0 && std::chrono::steady_clock::now() >= deadline_) {
+  // Reading the clock costs about as much as a node of a small network: look every 16 nodes
+  // (on large networks a node costs milliseconds, so a coarser look would overrun the limit).
+  if (timed_ && (nodes_left_ & 0xFU) == 0 && std::chrono::steady_clock::now() >= deadline_) {
     exhausted_ = "time limit reached";
     return false;
   }
@@ -40,24 +42,45 @@ bool SearchBudget::spend() {
 
 namespace {
 
+// The search proper. Variables are the pairs whose label is outside ORD-Horn. Each decision
+// takes one such pair and branches two ways (Nebel 1997's splitting, in the binary form of
+// GQR): first the largest ORD-Horn part of its label, then the rest of the label, which may
+// still need splitting later. Path consistency runs after every decision.
+//
+// The pair chosen is the one with the lightest label (label_weight: the most restrictive one)
+// relative to how often it took part in failures: every time propagation empties a label, the
+// three pairs of the triangle that emptied it count one more conflict, and a pair's score is
+// weight / conflicts — the dom/wdeg idea of Boussemart et al. (2004), with label weights for
+// domain sizes, as in GQR. The search so learns where the network is over-constrained and
+// turns there first; on the hard A(n, d, 6.5) networks that cuts the nodes by an order of
+// magnitude against choosing by label alone.
 class Searcher {
  public:
   Searcher(Network& net, SearchBudget& budget, SearchStats& stats)
-      : net_(net), budget_(budget), stats_(stats), splitter_(ord_horn_splitter()), horn_(ord_horn_class()) {}
+      : net_(net), budget_(budget), stats_(stats), splitter_(ord_horn_splitter()), horn_(ord_horn_class()),
+        n_(static_cast<NodeId>(net.size())) {}
 
-  /// Refines labels to ORD-Horn parts until all are ORD-Horn. nullopt: a limit stopped it.
+  /// Refines labels to ORD-Horn until all are. Precondition: the network is path-consistent.
+  /// nullopt: a limit stopped it.
   std::optional<bool> refine_to_ord_horn() {
+    listed_.assign(std::size_t{n_} * n_, 0);
+    conflicts_.assign(std::size_t{n_} * n_, 1);
+    for (NodeId i = 0; i < n_; ++i) {
+      for (NodeId j = i + 1; j < n_; ++j) list({i, j});
+    }
     struct Frame {
       Edge edge;
-      std::span<const Relation> parts;
-      std::size_t next;
+      Relation part, rest;  // the two branches
+      int tried;            // branches tried so far
       std::size_t mark;
     };
     std::vector<Frame> stack;
     while (true) {
       std::optional<Edge> e = select();
       if (!e) return true;
-      stack.push_back({*e, splitter_.split(net_.get(e->first, e->second)), 0, trail_.mark()});
+      Relation label = net_.get(e->first, e->second);
+      Relation part = splitter_.split(label).front();
+      stack.push_back({*e, part, label & ~part, 0, trail_.mark()});
       while (!try_next(stack.back())) {
         if (!budget_.exhausted().empty()) return std::nullopt;
         stack.pop_back();
@@ -70,9 +93,8 @@ class Searcher {
   /// Fixes every label to one base relation. Precondition: all labels ORD-Horn and the network
   /// path-consistent, so path consistency decides each step and one base always works.
   std::optional<bool> fix_scenario() {
-    const auto n = static_cast<NodeId>(net_.size());
-    for (NodeId i = 0; i < n; ++i) {
-      for (NodeId j = i + 1; j < n; ++j) {
+    for (NodeId i = 0; i < n_; ++i) {
+      for (NodeId j = i + 1; j < n_; ++j) {
         Relation label = net_.get(i, j);
         if (label.is_base()) continue;
         bool fixed = false;
@@ -95,41 +117,72 @@ class Searcher {
   PathConsistency& pc() { return pc_; }
 
  private:
-  // The unfinished pair with the fewest ORD-Horn parts, then the smallest label.
-  std::optional<Edge> select() const {
+  [[nodiscard]] std::size_t index(NodeId i, NodeId j) const {
+    return i < j ? std::size_t{i} * n_ + j : std::size_t{j} * n_ + i;
+  }
+
+  // Keeps `open_` a superset of the pairs outside ORD-Horn: a pair joins once its label leaves
+  // the class and stays (a later undo may bring it back in; select skips it then).
+  void list(Edge e) {
+    std::uint8_t& listed = listed_[index(e.first, e.second)];
+    if (!listed && !horn_.contains(net_.get(e.first, e.second))) listed = 1, open_.push_back(e);
+  }
+
+  // The open pair with the least label weight per conflict; the first listed on ties.
+  [[nodiscard]] std::optional<Edge> select() const {
     std::optional<Edge> best;
-    std::size_t best_parts = ~std::size_t{0};
-    int best_size = base_count + 1;
-    const auto n = static_cast<NodeId>(net_.size());
-    for (NodeId i = 0; i < n; ++i) {
-      for (NodeId j = i + 1; j < n; ++j) {
-        Relation r = net_.get(i, j);
-        if (horn_.contains(r)) continue;
-        std::size_t parts = splitter_.split(r).size();
-        if (parts < best_parts || (parts == best_parts && r.size() < best_size)) {
-          best = Edge{i, j};
-          best_parts = parts;
-          best_size = r.size();
-        }
+    std::uint64_t best_weight = 0, best_conflicts = 1;
+    for (Edge e : open_) {
+      Relation r = net_.get(e.first, e.second);
+      if (horn_.contains(r)) continue;
+      auto weight = static_cast<std::uint64_t>(label_weight(r));
+      std::uint64_t conflicts = conflicts_[index(e.first, e.second)];
+      if (!best || weight * best_conflicts < best_weight * conflicts) {
+        best = e, best_weight = weight, best_conflicts = conflicts;
       }
     }
     return best;
   }
 
   bool assign(Edge e, Relation r) {
+    std::size_t mark = trail_.mark();
     trail_.record(e.first, e.second, net_.get(e.first, e.second));
     net_.set(e.first, e.second, r);
     std::array<Edge, 1> changed = {e};
-    return pc_.propagate(net_, changed, &trail_).consistent;
+    PcOutcome out = pc_.propagate(net_, changed, &trail_);
+    if (!out.consistent) {
+      blame(out);
+      return false;
+    }
+    if (!listed_.empty()) {
+      for (const Trail::Entry& c : trail_.entries().subspan(mark)) list({c.i, c.j});
+    }
+    return true;
   }
 
+  // Counts a conflict for each pair of the triangle whose revision emptied a label.
+  void blame(const PcOutcome& out) {
+    if (conflicts_.empty()) return;
+    auto [a, b] = out.empty_edge;
+    auto [i, j] = out.via;
+    ++conflicts_[index(a, b)];
+    if (out.via == out.empty_edge) return;
+    ++conflicts_[index(i, j)];
+    NodeId k = a == i || a == j ? b : a;      // the node of the emptied pair outside via
+    NodeId other = a == i || b == i ? j : i;  // the node of via outside the emptied pair
+    ++conflicts_[index(other, k)];
+  }
+
+  // Tries the frame's next branch; false when both failed (the network is as on entry then).
   template <typename Frame>
   bool try_next(Frame& f) {
-    while (f.next < f.parts.size()) {
+    while (f.tried < 2) {
       trail_.undo_to(net_, f.mark);
+      Relation r = f.tried++ == 0 ? f.part : f.rest;
+      if (r.is_empty()) continue;
       if (!budget_.spend()) return false;
       ++stats_.nodes;
-      if (assign(f.edge, f.parts[f.next++])) return true;
+      if (assign(f.edge, r)) return true;
     }
     trail_.undo_to(net_, f.mark);
     return false;
@@ -140,8 +193,12 @@ class Searcher {
   SearchStats& stats_;
   const OrdHornSplitter& splitter_;
   const RelationClass& horn_;
+  const NodeId n_;
   PathConsistency pc_;
   Trail trail_;
+  std::vector<Edge> open_;               // every pair whose label was outside ORD-Horn
+  std::vector<std::uint8_t> listed_;     // per pair i < j: in open_
+  std::vector<std::uint32_t> conflicts_;  // per pair i < j: 1 + the failures it took part in
 };
 
 }  // namespace

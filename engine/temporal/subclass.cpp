@@ -74,7 +74,11 @@ RelationClass compute_ord_horn() {
     positives.push_back(where(rep, p, q, lt | eq));
     positives.push_back(where(rep, q, p, lt | eq));
   }
+  // Many clauses denote the same relation, and a universal one constrains nothing: keep each
+  // distinct proper one once (the closure below costs clauses × members).
   std::vector<Relation> clauses;
+  RelationClass listed;
+  listed.insert(Relation::universal());
   for (unsigned negs = 0; negs < (1U << pairs.size()); ++negs) {
     Relation neg;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -82,7 +86,7 @@ RelationClass compute_ord_horn() {
     }
     for (Relation pos : positives) {
       if (negs == 0 && pos.is_empty()) continue;  // the empty clause is no constraint on relations
-      clauses.push_back(neg | pos);
+      if (!listed.contains(neg | pos)) listed.insert(neg | pos), clauses.push_back(neg | pos);
     }
   }
   // The class is every conjunction of clauses: close the universal relation under intersection.
@@ -120,7 +124,9 @@ OrdHornSplitter::OrdHornSplitter() {
   constexpr unsigned relation_count = 1U << base_count;
   using Bits = Relation::Bits;
   std::vector<std::uint8_t> size(relation_count, 0);  // popcount, which may be a library call
-  for (unsigned bits = 1; bits < relation_count; ++bits) size[bits] = static_cast<std::uint8_t>(size[bits & (bits - 1)] + 1);
+  for (unsigned bits = 1; bits < relation_count; ++bits) {
+    size[bits] = static_cast<std::uint8_t>(size[bits & (bits - 1)] + 1);
+  }
 
   // The greedy cover below only ever picks a maximal ORD-Horn subset of r: a strict superset
   // within r gains at least as much and is larger. Those are computed for every r in ascending
@@ -132,6 +138,8 @@ OrdHornSplitter::OrdHornSplitter() {
   std::vector<std::uint16_t> seen(relation_count, 0);  // seen[m] == r: m already gathered for r
   std::vector<Bits> gathered;
   std::vector<Relation> chosen;
+  maximal.reserve(4 * relation_count);
+  parts_.reserve(3 * relation_count);  // 20752 parts in all
   offset_.reserve(relation_count + 1);
   offset_.push_back(0);
   for (unsigned bits = 0; bits < relation_count; ++bits) {
@@ -170,9 +178,8 @@ OrdHornSplitter::OrdHornSplitter() {
         for (std::uint32_t c = first; c < last; ++c) {
           const Bits m = maximal[c];
           const int gain = size[m & left];
-          if (gain > best_gain || (gain == best_gain && (size[m] > size[best] || (size[m] == size[best] && m < best)))) {
-            best = m, best_gain = gain;
-          }
+          const bool larger = size[m] > size[best] || (size[m] == size[best] && m < best);
+          if (gain > best_gain || (gain == best_gain && larger)) best = m, best_gain = gain;
         }
         chosen.emplace_back(best);
         left &= static_cast<Bits>(~best);
