@@ -141,7 +141,7 @@ TEST(NetworkFile, NamedRoundTripsSeveralNetworksPerFile) {
 // Known limitation, kept as a disabled test until it is fixed: the named notation requires names
 // to start with a letter, so a network read from GQR (nodes "0" … "n-1") written with
 // --format named does not read back.
-TEST(NetworkFile, DISABLED_NamedRoundTripOfANetworkWithNumericNames) {
+TEST(NetworkFile, NamedRoundTripOfANetworkWithNumericNames) {
   // A network read from a GQR file has nodes "0" … "n-1"; converting it to named notation must
   // give a file that reads back as the same network.
   Network net(3);
@@ -164,7 +164,33 @@ TEST(NetworkFile, WriteNetworkDispatchesOnTheFormat) {
   write_network(gqr, NetworkFormat::gqr, net, "x");
   write_network(named, NetworkFormat::named, net, "x");
   EXPECT_EQ(gqr.str(), "2 #x\n0 2 ( < m )\n.\n");
-  EXPECT_EQ(named.str(), "b\na [<, m] c\n.\n");
+  EXPECT_EQ(named.str(), "a [<, m] c\nb\n.\n");
+}
+
+TEST(NetworkFile, AnUnconstrainedNumericNodeIsWrittenAsASelfEquality) {
+  Network net(3);  // nodes "0", "1", "2"; 1 is in no constraint
+  net.set(0, 2, Relation(Base::meets));
+  std::ostringstream out;
+  write_named(out, net);
+  EXPECT_EQ(out.str(), "0 [m] 2\n1 [=] 1\n.\n");
+  auto r = read(out.str());
+  ASSERT_FALSE(r->diags.has_errors()) << r->listing();
+  ASSERT_EQ(r->file.networks.size(), 1U);
+  expect_same_by_name(r->file.networks[0].network, net);
+
+  std::ostringstream lonely;
+  write_named(lonely, Network(2));
+  EXPECT_EQ(lonely.str(), "0 [=] 0\n1 [=] 1\n.\n");
+  auto l = read(lonely.str());
+  ASSERT_FALSE(l->diags.has_errors()) << l->listing();
+  EXPECT_EQ(l->file.format, NetworkFormat::named);
+  EXPECT_EQ(l->file.networks.at(0).network.size(), 2U);
+}
+
+TEST(NetworkFile, TwoLeadingIntegersInANamedFileAreGqr) {
+  auto r = read("a [<] b\n0 1 ( < )\n.\n");
+  EXPECT_TRUE(r->diags.has_errors());
+  EXPECT_NE(r->listing().find("GQR"), std::string::npos) << r->listing();
 }
 
 // --- format recognition ------------------------------------------------------------------------------

@@ -53,7 +53,10 @@ std::optional<std::string_view> suggest(std::string_view word) {
   return std::nullopt;
 }
 
+// A node name: a word that starts like an identifier, or an integer (a network read from GQR
+// has nodes named 0 … n-1, and converting it to named notation must keep them).
 bool is_name(const Token& t) {
+  if (t.kind == Token::Kind::integer) return true;
   if (t.kind != Token::Kind::word || t.text.empty()) return false;
   auto c = static_cast<unsigned char>(t.text.front());
   return std::isalpha(c) || c == '_' || c >= 0x80;
@@ -197,11 +200,13 @@ class Reader {
     }
     Token a = lex.next();
     if (!is_name(a)) {
-      if (a.kind == Token::Kind::integer) {
-        diags_.report(DiagId::net_mixed_formats, range(a), "named", "GQR");
-      } else {
-        diags_.report(DiagId::net_expected_node_name, range(a), describe(a));
-      }
+      diags_.report(DiagId::net_expected_node_name, range(a), describe(a));
+      return;
+    }
+    // `0 1 ( < )` and a lone `2` are GQR; a node with a numeric name is written `2 [=] 2` alone.
+    if (a.kind == Token::Kind::integer &&
+        (lex.peek().kind == Token::Kind::integer || lex.peek().kind == Token::Kind::end)) {
+      diags_.report(DiagId::net_mixed_formats, range(a), "named", "GQR");
       return;
     }
     if (lex.peek().kind == Token::Kind::end) {  // a node on its own
