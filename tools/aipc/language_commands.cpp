@@ -6,6 +6,7 @@
 #include "aip/grammar/dump.hpp"
 #include "aip/grammar/parse.hpp"
 #include "aip/model/dump.hpp"
+#include "aip/planner/expansion.hpp"
 #include "aip/model/sema.hpp"
 
 namespace aip::cli {
@@ -32,6 +33,8 @@ int dump(Driver& d, const LanguageArgs& args) {
   if (!args.ast) {
     model::Model m = model::analyse(args.files, d.sources, d.diags, d.sema_options());
     out = args.format == "json" ? model::dump_json(m) : model::dump_text(m);
+    // Abstraction reads the model as analysed: only a model without errors is abstracted.
+    if (args.format != "json" && !d.diags.has_errors()) out += planner::dump_abstractions(m);
   }
   for (const std::string& f : args.ast ? args.files : std::vector<std::string>{}) {
     auto id = d.load(f);

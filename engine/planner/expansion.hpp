@@ -1,0 +1,109 @@
+// Task instances as the planner sees them: a higher-level task expanded into the hierarchy of
+// its subtasks down to primitive leaves, every condition and effect compiled to literals over
+// one variable space, and the whole hierarchy in one temporal network (a child lies within its
+// parent: [s, d, f, =]; siblings as the task's links say), closed by path consistency.
+//
+// A leaf's conditions and effects are the functional constraints of its patient: of the
+// object's characteristics when the patient is bound to an object, of the variable's
+// characteristic otherwise (the paper's pattern matching of Fig. 2: instantiating a variable to
+// an object or to a characteristic adds that object's or characteristic's constraints).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aip/model/model.hpp"
+#include "aip/planner/term.hpp"
+#include "aip/temporal/network.hpp"
+
+namespace aip::planner {
+
+/// Interned symbols and constants of one model, shared by everything planned over it.
+class Domain {
+ public:
+  explicit Domain(const model::Model& model);
+
+  const model::Model& model;
+  SymbolTable symbols;
+  ConstantPool constants;
+
+  /// The characteristics that declare a property of this name (its own declarations).
+  [[nodiscard]] const std::vector<const model::Characteristic*>& declaring(std::string_view attr) const;
+
+ private:
+  std::unordered_map<std::string, std::vector<const model::Characteristic*>> declaring_;
+};
+
+struct VarInfo {
+  std::string name;  ///< as written, with the labels of the subtasks it is local to: `take.Slot`
+  const model::Characteristic* restriction = nullptr;  ///< what its object must have, if known
+  bool derived = false;  ///< holds the value read from a path (`Slot?.observation-pt`)
+};
+
+/// The variables of one expansion (or, later, of one plan).
+struct VarSpace {
+  std::vector<VarInfo> vars;
+  VarId fresh(std::string name, const model::Characteristic* restriction = nullptr) {
+    vars.push_back({std::move(name), restriction, false});
+    return static_cast<VarId>(vars.size() - 1);
+  }
+};
+
+/// One node of an expansion: the task itself (node 0), a higher-level subtask or a primitive.
+struct ExpansionNode {
+  std::string label;  ///< dotted path of subtask labels from the root; the root's is empty
+  int parent = -1;
+  const model::Task* task = nullptr;            ///< a higher-level task, or
+  const model::Primitive* primitive = nullptr;  ///< a primitive (a leaf)
+  std::vector<Term> args;
+  std::vector<Literal> subgoals;       ///< may be achieved by inserting steps
+  std::vector<Literal> preconditions;  ///< must hold already: never subgoaled
+  std::vector<Effect> effects;         ///< leaves only
+  std::vector<int> children;
+  std::vector<const model::Constraint*> constraints;  ///< leaves: the functional constraints applied
+};
+
+struct Expansion {
+  VarSpace vars;
+  std::vector<ExpansionNode> nodes;
+  temporal::Network network;  ///< over nodes, closed; consistent unless `error` is set
+  std::string error;          ///< why the expansion is unusable (too large, inconsistent)
+  [[nodiscard]] std::vector<int> leaves() const;
+};
+
+struct ExpansionLimits {
+  std::size_t max_nodes = 100'000;  ///< nodes of one expansion
+};
+
+/// Expands `task` with its parameters bound to `args` (a variable term for a free parameter;
+/// the restriction of each fresh variable comes from its declared type and, failing that, from
+/// the one characteristic that declares an attribute read on it).
+[[nodiscard]] Expansion expand(Domain& domain, const model::Task& task, const std::vector<std::optional<ConstId>>& args,
+                               const ExpansionLimits& limits = {});
+
+/// The task's constraints as seen from outside (paper §2.2, task abstraction): the conditions
+/// of its nodes not established inside the group, and the effects that reach past it.
+struct Abstraction {
+  std::vector<Literal> subgoals;
+  std::vector<Literal> preconditions;
+  std::vector<Effect> main_effects;
+  std::vector<Effect> side_effects;
+  /// For each abstracted condition and effect, the label of the node it comes from.
+  std::vector<std::string> subgoal_from, precondition_from, main_from, side_from;
+  /// The direct subtasks that can start / finish the task (labels), from its own network.
+  std::vector<std::string> begin_set, end_set;
+};
+
+[[nodiscard]] Abstraction abstract(const Domain& d, const Expansion& e);
+
+/// `attr(arg) op value` in the language's own notation: `O?.attached-p = yes`.
+[[nodiscard]] std::string to_string(const Domain& d, const VarSpace& vs, const Term& t);
+[[nodiscard]] std::string to_string(const Domain& d, const VarSpace& vs, const Literal& l);
+[[nodiscard]] std::string to_string(const Domain& d, const VarSpace& vs, const Effect& e);
+
+/// The abstraction of every task of the model at its declared parameter types, as text: what
+/// `aipc dump --model` prints after the model.
+[[nodiscard]] std::string dump_abstractions(const model::Model& model);
+
+}  // namespace aip::planner
