@@ -31,6 +31,8 @@ add_library(aip
   model/dump.cpp
   planner/term.cpp
   planner/expansion.cpp
+  planner/world.cpp
+  planner/check.cpp
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp

@@ -88,6 +88,17 @@ class Expander {
  public:
   Expander(Domain& d, Expansion& out, const ExpansionLimits& limits) : d_(d), out_(out), limits_(limits) {}
 
+  std::vector<Literal> compile(Names& names, const std::vector<model::Condition>& cs) {
+    std::vector<Literal> out;
+    for (const model::Condition& c : cs) {
+      for (const std::string& v : variables_of(c)) {
+        if (!names.count(v)) names[v] = Term::var(out_.vars.fresh(v));
+      }
+      condition(c, names, Term{}, "", out);
+    }
+    return out;
+  }
+
   void run(const model::Task& task, const std::vector<std::optional<ConstId>>& bound) {
     std::vector<Term> args;
     for (std::size_t i = 0; i < task.params.size(); ++i) {
@@ -329,6 +340,14 @@ class Expander {
     }
   }
 
+  static std::vector<std::string> variables_of(const model::Condition& c) {
+    std::vector<std::string> out;
+    for (const model::Path* p : {&c.lhs, &c.rhs}) {
+      if (p->root.kind == model::Term::Kind::variable) out.push_back(p->root.variable);
+    }
+    return out;
+  }
+
   // A fluent that no leaf writes has one value throughout the group, so every variable read from
   // it with `=` is that one value: `S?.controls = E?` in power-off and `self.controls = E?` in
   // the switch's constraint on rotate-ccw name the same equipment. Merging them keeps the
@@ -427,6 +446,16 @@ class Expander {
 };
 
 }  // namespace
+
+std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
+                                        const std::vector<model::Condition>& conditions) {
+  Expansion scratch;
+  scratch.vars = std::move(vars);
+  ExpansionLimits limits;
+  std::vector<Literal> out = Expander(d, scratch, limits).compile(names, conditions);
+  vars = std::move(scratch.vars);
+  return out;
+}
 
 Expansion expand(Domain& domain, const model::Task& task, const std::vector<std::optional<ConstId>>& args,
                  const ExpansionLimits& limits) {

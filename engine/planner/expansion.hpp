@@ -9,6 +9,7 @@
 // an object or to a characteristic adds that object's or characteristic's constraints).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,6 +82,11 @@ struct ExpansionLimits {
 /// the one characteristic that declares an attribute read on it).
 [[nodiscard]] Expansion expand(Domain& domain, const model::Task& task, const std::vector<std::optional<ConstId>>& args,
                                const ExpansionLimits& limits = {});
+
+/// Compiles the conditions of one scope; `names` maps its variables to terms, and a variable not
+/// in it becomes a fresh variable of `vars` (and is added).
+[[nodiscard]] std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
+                                                      const std::vector<model::Condition>& conditions);
 
 /// The task's constraints as seen from outside (paper §2.2, task abstraction): the conditions
 /// of its nodes not established inside the group, and the effects that reach past it.

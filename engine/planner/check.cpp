@@ -1,0 +1,223 @@
+#include "aip/planner/check.hpp"
+
+#include <array>
+#include <numeric>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "aip/temporal/composition.hpp"
+
+namespace aip::planner {
+
+namespace {
+
+using temporal::Base;
+using temporal::NodeId;
+using temporal::Relation;
+
+// For each base relation, one placement of the endpoints x1 < x2, y1 < y2 on 0..3 realising it.
+const std::array<std::array<int, 4>, temporal::base_count>& placements() {
+  static const auto table = [] {
+    std::array<std::array<int, 4>, temporal::base_count> t{};
+    std::array<bool, temporal::base_count> seen{};
+    for (int x1 = 0; x1 < 4; ++x1) {
+      for (int x2 = x1 + 1; x2 < 4; ++x2) {
+        for (int y1 = 0; y1 < 4; ++y1) {
+          for (int y2 = y1 + 1; y2 < 4; ++y2) {
+            auto b = static_cast<std::size_t>(temporal::relate(x1, x2, y1, y2));
+            if (!seen[b]) t[b] = {x1, x2, y1, y2}, seen[b] = true;
+          }
+        }
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+class Executor {
+ public:
+  Executor(const Domain& d, const State& initial, const GroundPlan& plan, const std::vector<GroundCondition>& goals)
+      : d_(d), initial_(initial), plan_(plan), goals_(goals) {}
+
+  // The endpoint classes of a scenario (points of one class coincide) and their order edges.
+  void build(const temporal::Network& scenario) {
+    const std::size_t n = plan_.steps.size();
+    parent_.resize(2 * n);
+    std::iota(parent_.begin(), parent_.end(), 0U);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> less;
+    for (std::uint32_t i = 0; i < n; ++i) less.emplace_back(2 * i, 2 * i + 1);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      for (std::uint32_t j = i + 1; j < n; ++j) {
+        const Base b = scenario.get(i, j).first();
+        const auto& p = placements()[static_cast<std::size_t>(b)];
+        const std::array<std::uint32_t, 4> point = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1};
+        for (int a = 0; a < 4; ++a) {
+          for (int c = 0; c < 4; ++c) {
+            if (p[static_cast<std::size_t>(a)] == p[static_cast<std::size_t>(c)] && a < c) {
+              unite(point[static_cast<std::size_t>(a)], point[static_cast<std::size_t>(c)]);
+            } else if (p[static_cast<std::size_t>(a)] < p[static_cast<std::size_t>(c)]) {
+              less.emplace_back(point[static_cast<std::size_t>(a)], point[static_cast<std::size_t>(c)]);
+            }
+          }
+        }
+      }
+    }
+    successors_.assign(2 * n, {});
+    indegree_.assign(2 * n, 0);
+    for (auto [a, b] : less) {
+      const std::uint32_t ra = find(a), rb = find(b);
+      successors_[ra].push_back(rb);
+      ++indegree_[rb];
+    }
+  }
+
+  // Executes one random linear order of the classes; an empty string if every condition held.
+  std::string run(std::mt19937_64& rng) {
+    const std::size_t points = parent_.size();
+    std::vector<std::vector<std::uint32_t>> members(points);
+    for (std::uint32_t p = 0; p < points; ++p) members[find(p)].push_back(p);
+    std::vector<std::uint32_t> indegree = indegree_, ready;
+    for (std::uint32_t p = 0; p < points; ++p) {
+      if (find(p) == p && indegree[p] == 0) ready.push_back(p);
+    }
+    State state = initial_;
+    std::size_t done = 0;
+    while (!ready.empty()) {
+      std::uniform_int_distribution<std::size_t> pick(0, ready.size() - 1);
+      const std::size_t k = pick(rng);
+      const std::uint32_t cls = ready[k];
+      ready[k] = ready.back();
+      ready.pop_back();
+      if (std::string f = event(members[cls], state); !f.empty()) return f;
+      ++done;
+      for (std::uint32_t s : successors_[cls]) {
+        if (--indegree[s] == 0) ready.push_back(s);
+      }
+    }
+    std::size_t classes = 0;
+    for (std::uint32_t p = 0; p < points; ++p) classes += find(p) == p ? 1 : 0;
+    if (done != classes) return "the endpoints of the scenario are cyclic";
+    for (const GroundCondition& g : goals_) {
+      if (!holds(g, state)) return fmt::format("the goal {} does not hold at the end", g.text);
+    }
+    return {};
+  }
+
+ private:
+  // Effects of the steps ending at this instant first (two that disagree are a conflict), then
+  // the conditions of the steps starting at it.
+  std::string event(const std::vector<std::uint32_t>& points, State& state) {
+    std::vector<std::pair<Fluent, std::pair<ConstId, std::uint32_t>>> writes;
+    for (std::uint32_t p : points) {
+      if (p % 2 == 0) continue;
+      const GroundStep& s = plan_.steps[p / 2];
+      for (const auto& [f, v] : s.effects) {
+        for (const auto& [g, w] : writes) {
+          if (g == f && w.first != v) {
+            return fmt::format("{} and {} end together and give {} different values", plan_.steps[w.second].name,
+                               s.name, d_.symbols.name(f.attr));
+          }
+        }
+        writes.push_back({f, {v, p / 2}});
+      }
+    }
+    for (const auto& [f, w] : writes) state.set(f, w.first);
+    for (std::uint32_t p : points) {
+      if (p % 2 != 0) continue;
+      const GroundStep& s = plan_.steps[p / 2];
+      for (const GroundCondition& c : s.conditions) {
+        if (!holds(c, state)) {
+          std::optional<ConstId> have = c.binding ? std::optional<ConstId>(c.lhs) : state.get(c.fluent);
+          return fmt::format("{}: {} does not hold as it starts (the value is {})", s.name, c.text,
+                             have ? model::to_string(d_.constants.value(*have)) : "unknown");
+        }
+      }
+    }
+    return {};
+  }
+
+  bool holds(const GroundCondition& c, const State& state) const {
+    std::optional<ConstId> have = c.binding ? std::optional<ConstId>(c.lhs) : state.get(c.fluent);
+    if (!have) return false;
+    if (*have == c.value) return c.op == Op::eq || c.op == Op::le || c.op == Op::ge;
+    return satisfies(d_.constants.value(*have), c.op, d_.constants.value(c.value));
+  }
+
+  std::uint32_t find(std::uint32_t p) {
+    while (parent_[p] != p) p = parent_[p] = parent_[parent_[p]];
+    return p;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+  const Domain& d_;
+  const State& initial_;
+  const GroundPlan& plan_;
+  const std::vector<GroundCondition>& goals_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::vector<std::uint32_t>> successors_;
+  std::vector<std::uint32_t> indegree_;
+};
+
+}  // namespace
+
+CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,
+                       const std::vector<GroundCondition>& goals, const CheckOptions& options) {
+  CheckResult out;
+  std::mt19937_64 rng(options.seed);
+  const temporal::Network& net = plan.network;
+  if (net.size() != plan.steps.size()) {
+    out.failure = "the network and the steps differ in size";
+    return out;
+  }
+  // The first scenario as the search finds it; the others with one pair fixed at random first,
+  // so that they differ where the plan leaves a choice.
+  std::vector<std::pair<NodeId, NodeId>> open;
+  for (NodeId i = 0; i < net.size(); ++i) {
+    for (NodeId j = i + 1; j < net.size(); ++j) {
+      if (!net.get(i, j).is_base()) open.emplace_back(i, j);
+    }
+  }
+  Executor exec(d, initial, plan, goals);
+  for (std::size_t s = 0; s < std::max<std::size_t>(1, options.scenarios); ++s) {
+    temporal::Network start = net;
+    if (s > 0) {
+      if (open.empty()) break;
+      auto [i, j] = open[std::uniform_int_distribution<std::size_t>(0, open.size() - 1)(rng)];
+      std::vector<Base> bases;
+      for (Base b : net.get(i, j)) bases.push_back(b);
+      start.set(i, j, Relation(bases[std::uniform_int_distribution<std::size_t>(0, bases.size() - 1)(rng)]));
+    }
+    temporal::SearchResult r = temporal::find_scenario(start, options.limits);
+    if (r.verdict == temporal::Verdict::inconsistent) {
+      if (s == 0) {
+        out.failure = "the plan's temporal network is inconsistent";
+        return out;
+      }
+      continue;  // that base of the pair takes part in no scenario
+    }
+    if (r.verdict == temporal::Verdict::unknown) {
+      if (s == 0) {
+        out.failure = "no scenario of the plan's network was found within the limits: " + r.limit_reached;
+        return out;
+      }
+      continue;
+    }
+    exec.build(r.network);
+    for (std::size_t o = 0; o < std::max<std::size_t>(1, options.orders); ++o) {
+      ++out.orders;
+      if (std::string f = exec.run(rng); !f.empty()) {
+        out.failure = f;
+        return out;
+      }
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace aip::planner

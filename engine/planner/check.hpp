@@ -1,0 +1,54 @@
+// The independent plan checker. It knows nothing of how a plan was found: it takes ground steps
+// (conditions at their start, effects at their end), the temporal network over them and the
+// initial state, fixes the network to scenarios, orders the endpoints linearly and executes the
+// plan symbolically in each order, verifying every condition and then the goal.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aip/planner/world.hpp"
+#include "aip/temporal/network.hpp"
+#include "aip/temporal/search.hpp"
+
+namespace aip::planner {
+
+/// A ground condition; with `binding`, `lhs op value` between constants (no state).
+struct GroundCondition {
+  Fluent fluent;
+  Op op = Op::eq;
+  ConstId value = 0;
+  bool binding = false;
+  ConstId lhs = 0;
+  std::string text;  ///< as printed in failures
+};
+
+struct GroundStep {
+  std::string name;
+  std::vector<GroundCondition> conditions;          ///< must hold as the step starts
+  std::vector<std::pair<Fluent, ConstId>> effects;  ///< hold from its end on
+};
+
+struct GroundPlan {
+  std::vector<GroundStep> steps;
+  temporal::Network network;  ///< node i is step i
+};
+
+struct CheckOptions {
+  std::size_t scenarios = 4;       ///< scenarios of the network tried (the first always)
+  std::size_t orders = 4;          ///< random linear orders of endpoints per scenario
+  std::uint64_t seed = 1;
+  temporal::SearchLimits limits{200'000, {}};
+};
+
+struct CheckResult {
+  bool ok = false;
+  std::string failure;        ///< what went wrong, in the first order that failed
+  std::size_t orders = 0;     ///< linear orders executed
+};
+
+[[nodiscard]] CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,
+                                     const std::vector<GroundCondition>& goals, const CheckOptions& options = {});
+
+}  // namespace aip::planner

@@ -1,0 +1,64 @@
+#include "aip/planner/world.hpp"
+
+#include <fmt/format.h>
+
+namespace aip::planner {
+
+bool has_characteristic(const Domain& d, ConstId object, const model::Characteristic* c) {
+  if (!c) return true;
+  const model::Value& v = d.constants.value(object);
+  return v.kind == model::Value::Kind::object && v.object && v.object->has(c);
+}
+
+namespace {
+
+// The value of a ground path in `state`: nullopt where some step of it is unknown.
+std::optional<ConstId> evaluate(Domain& d, const State& state, const model::Path& p) {
+  ConstId at = 0;
+  switch (p.root.kind) {
+    case model::Term::Kind::object: at = d.constants.object(p.root.object); break;
+    case model::Term::Kind::value: at = d.constants.intern(p.root.value); break;
+    default: return std::nullopt;  // variables and self have no value in a world
+  }
+  for (const std::string& attr : p.attrs) {
+    std::optional<ConstId> next = state.get(Fluent{d.symbols.intern(attr), {Term::constant(at)}});
+    if (!next) return std::nullopt;
+    at = *next;
+  }
+  return at;
+}
+
+}  // namespace
+
+World make_world(Domain& d, const model::Problem& problem, std::vector<std::string>* unresolved) {
+  World w;
+  w.problem = &problem;
+  for (const model::Instance& inst : d.model.instances) {
+    if (!inst.problem.empty() && inst.problem != problem.name) continue;
+    w.objects.push_back(&inst);
+    const ConstId self = d.constants.object(&inst);
+    for (const auto& [attr, value] : inst.values) {
+      if (value.kind == model::Value::Kind::unknown) continue;
+      w.initial.set(Fluent{d.symbols.intern(attr), {Term::constant(self)}}, d.constants.intern(value));
+    }
+  }
+  // init assigns, in order, over the defaults and the instances' values; a chain on its left is
+  // read in the state as it stands.
+  for (const model::Condition& c : problem.init) {
+    if (c.lhs.attrs.empty()) continue;
+    model::Path owner{c.lhs.root, {c.lhs.attrs.begin(), c.lhs.attrs.end() - 1}, c.lhs.where};
+    std::optional<ConstId> object = evaluate(d, w.initial, owner);
+    std::optional<ConstId> value = evaluate(d, w.initial, c.rhs);
+    if (!object || !value) {
+      if (unresolved) unresolved->push_back(model::to_string(c));
+      continue;
+    }
+    w.initial.set(Fluent{d.symbols.intern(c.lhs.attrs.back()), {Term::constant(*object)}}, *value);
+  }
+  std::map<std::string, Term> names;
+  w.goals = compile_conditions(d, w.vars, names, problem.goal);
+  if (problem.perform) w.perform = &*problem.perform;
+  return w;
+}
+
+}  // namespace aip::planner

@@ -1,0 +1,166 @@
+// The independent plan checker on hand-made ground plans, and against a direct simulation of
+// random sequential plans.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "aip/planner/check.hpp"
+
+namespace aip::planner {
+namespace {
+
+using temporal::Base;
+using temporal::Relation;
+
+struct Fixture {
+  model::Model model;
+  Domain d{model};
+  ConstId yes = d.constants.boolean(true);
+  ConstId no = d.constants.boolean(false);
+  ConstId x = symbol("x");
+
+  ConstId symbol(const std::string& s) {
+    model::Value v;
+    v.kind = model::Value::Kind::symbol;
+    v.text = s;
+    return d.constants.intern(v);
+  }
+  Fluent fluent(const std::string& attr) { return Fluent{d.symbols.intern(attr), {Term::constant(x)}}; }
+  GroundCondition needs(const std::string& attr, ConstId v) {
+    return GroundCondition{fluent(attr), Op::eq, v, false, 0, attr + " = " + model::to_string(d.constants.value(v))};
+  }
+};
+
+GroundPlan two_steps(Fixture& f, Relation a_to_b) {
+  GroundPlan p;
+  p.steps.push_back({"a", {}, {{f.fluent("p"), f.yes}}});
+  p.steps.push_back({"b", {f.needs("p", f.yes)}, {}});
+  p.network = temporal::Network(2);
+  p.network.set(0, 1, a_to_b);
+  return p;
+}
+
+TEST(CheckPlan, AnEstablisherBeforeItsConsumerPasses) {
+  Fixture f;
+  State init;
+  init.set(f.fluent("p"), f.no);
+  for (Relation r : {Relation(Base::before), Relation(Base::meets), Relation(Base::before) | Base::meets}) {
+    CheckResult c = check_plan(f.d, init, two_steps(f, r), {});
+    EXPECT_TRUE(c.ok) << temporal::to_string(r) << ": " << c.failure;
+    EXPECT_GE(c.orders, 1U);
+  }
+}
+
+TEST(CheckPlan, AConsumerThatMayStartFirstFails) {
+  Fixture f;
+  State init;
+  init.set(f.fluent("p"), f.no);
+  // b overlaps a: b starts before a ends, so p is still no.
+  CheckResult c = check_plan(f.d, init, two_steps(f, Relation(Base::overlapped_by)), {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("b: p = yes does not hold as it starts (the value is no)"), std::string::npos) << c.failure;
+  // Either order allowed: some sampled scenario puts b first.
+  CheckOptions many;
+  many.scenarios = 16;
+  CheckResult either = check_plan(f.d, init, two_steps(f, Relation(Base::before) | Base::after), {}, many);
+  EXPECT_FALSE(either.ok);
+}
+
+TEST(CheckPlan, UnknownValuesSatisfyNothing) {
+  Fixture f;
+  GroundPlan p;
+  p.steps.push_back({"b", {f.needs("q", f.yes)}, {}});
+  p.network = temporal::Network(1);
+  CheckResult c = check_plan(f.d, State{}, p, {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("unknown"), std::string::npos) << c.failure;
+}
+
+TEST(CheckPlan, StepsEndingTogetherMustAgree) {
+  Fixture f;
+  GroundPlan p;
+  p.steps.push_back({"on", {}, {{f.fluent("p"), f.yes}}});
+  p.steps.push_back({"off", {}, {{f.fluent("p"), f.no}}});
+  p.network = temporal::Network(2);
+  p.network.set(0, 1, Relation(Base::equal));
+  CheckResult c = check_plan(f.d, State{}, p, {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("end together"), std::string::npos) << c.failure;
+}
+
+TEST(CheckPlan, TheGoalIsCheckedAtTheEnd) {
+  Fixture f;
+  GroundPlan p;
+  p.steps.push_back({"on", {}, {{f.fluent("p"), f.yes}}});
+  p.steps.push_back({"off", {}, {{f.fluent("p"), f.no}}});
+  p.network = temporal::Network(2);
+  p.network.set(0, 1, Relation(Base::before));
+  EXPECT_TRUE(check_plan(f.d, State{}, p, {f.needs("p", f.no)}).ok);
+  CheckResult c = check_plan(f.d, State{}, p, {f.needs("p", f.yes)});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("the goal p = yes does not hold at the end"), std::string::npos) << c.failure;
+}
+
+TEST(CheckPlan, AnInconsistentNetworkIsNoPlan) {
+  Fixture f;
+  GroundPlan p;
+  for (const char* n : {"a", "b", "c"}) p.steps.push_back({n, {}, {}});
+  p.network = temporal::Network(3);
+  p.network.set(0, 1, Relation(Base::before));
+  p.network.set(1, 2, Relation(Base::before));
+  p.network.set(2, 0, Relation(Base::before));
+  CheckResult c = check_plan(f.d, State{}, p, {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("inconsistent"), std::string::npos);
+}
+
+// A chain s0 < s1 < … has one linear order of endpoints: the checker must agree exactly with
+// running the steps one after the other.
+TEST(CheckPlan, AgreesWithDirectSimulationOnSequentialPlans) {
+  Fixture f;
+  std::mt19937_64 rng(7);
+  const std::vector<std::string> attrs = {"p", "q"};
+  int passed = 0, failed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 4);
+    GroundPlan p;
+    State init;
+    for (const std::string& a : attrs) {
+      if (rng() % 3 != 0) init.set(f.fluent(a), rng() % 2 ? f.yes : f.no);
+    }
+    for (int s = 0; s < n; ++s) {
+      GroundStep step{"s" + std::to_string(s), {}, {}};
+      if (rng() % 2) step.conditions.push_back(f.needs(attrs[rng() % 2], rng() % 2 ? f.yes : f.no));
+      if (rng() % 2) step.effects.push_back({f.fluent(attrs[rng() % 2]), rng() % 2 ? f.yes : f.no});
+      p.steps.push_back(step);
+    }
+    p.network = temporal::Network(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a) {
+      for (int b = a + 1; b < n; ++b) {
+        p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b),
+                      Relation(b == a + 1 && rng() % 2 ? Base::meets : Base::before));
+      }
+    }
+    std::vector<GroundCondition> goals;
+    if (rng() % 2) goals.push_back(f.needs(attrs[rng() % 2], rng() % 2 ? f.yes : f.no));
+
+    State state = init;
+    bool ok = true;
+    auto holds = [&](const GroundCondition& c) { return state.get(c.fluent) == std::optional<ConstId>(c.value); };
+    for (const GroundStep& s : p.steps) {
+      for (const GroundCondition& c : s.conditions) ok = ok && holds(c);
+      for (const auto& [fl, v] : s.effects) state.set(fl, v);
+    }
+    for (const GroundCondition& g : goals) ok = ok && holds(g);
+
+    // A meeting pair shares a point, but the earlier step's end still comes first.
+    CheckResult c = check_plan(f.d, init, p, goals);
+    EXPECT_EQ(c.ok, ok) << "trial " << trial << ": " << c.failure;
+    (ok ? passed : failed) += 1;
+  }
+  EXPECT_GT(passed, 50);
+  EXPECT_GT(failed, 50);
+}
+
+}  // namespace
+}  // namespace aip::planner
