@@ -33,6 +33,7 @@ add_library(aip
   planner/expansion.cpp
   planner/world.cpp
   planner/check.cpp
+  planner/planner.cpp
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp

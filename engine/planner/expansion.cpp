@@ -99,6 +99,21 @@ class Expander {
     return out;
   }
 
+  void run_primitive(const model::Primitive& p, const std::vector<std::optional<ConstId>>& bound) {
+    ExpansionNode n;
+    n.primitive = &p;
+    for (std::size_t i = 0; i < p.params.size(); ++i) {
+      const model::Param& param = p.params[i];
+      if (i < bound.size() && bound[i]) n.args.push_back(Term::constant(*bound[i]));
+      else n.args.push_back(Term::var(out_.vars.fresh(param.var, param.type.restriction)));
+    }
+    out_.nodes.push_back(std::move(n));
+    expand_primitive(0, p);
+    out_.network.add_node(p.name);
+  }
+
+  void prebind(const std::map<std::string, ConstId>* names) { prebound_ = names; }
+
   void run(const model::Task& task, const std::vector<std::optional<ConstId>>& bound) {
     std::vector<Term> args;
     for (std::size_t i = 0; i < task.params.size(); ++i) {
@@ -158,7 +173,15 @@ class Expander {
     Names names;
     for (std::size_t i = 0; i < t.params.size() && i < item.args.size(); ++i) names[t.params[i].var] = item.args[i];
     for (const auto& [name, var] : t.scope) {
-      if (!names.count(name)) names[name] = Term::var(out_.vars.fresh(scoped(item.label, name), var.type.restriction));
+      if (names.count(name)) continue;
+      const std::string full = scoped(item.label, name);
+      if (prebound_) {
+        if (auto it = prebound_->find(full); it != prebound_->end()) {
+          names[name] = Term::constant(it->second);
+          continue;
+        }
+      }
+      names[name] = Term::var(out_.vars.fresh(full, var.type.restriction));
     }
     out_.nodes[static_cast<std::size_t>(id)].task = &t;
     const Term none;
@@ -442,6 +465,7 @@ class Expander {
   Domain& d_;
   Expansion& out_;
   const ExpansionLimits& limits_;
+  const std::map<std::string, ConstId>* prebound_ = nullptr;
   std::map<std::string, std::vector<Literal>> reads_by_label_;
 };
 
@@ -458,9 +482,18 @@ std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std:
 }
 
 Expansion expand(Domain& domain, const model::Task& task, const std::vector<std::optional<ConstId>>& args,
-                 const ExpansionLimits& limits) {
+                 const ExpansionLimits& limits, const std::map<std::string, ConstId>& prebound) {
   Expansion out;
-  Expander(domain, out, limits).run(task, args);
+  Expander x(domain, out, limits);
+  x.prebind(&prebound);
+  x.run(task, args);
+  return out;
+}
+
+Expansion expand_primitive(Domain& domain, const model::Primitive& p, const std::vector<std::optional<ConstId>>& args) {
+  Expansion out;
+  ExpansionLimits limits;
+  Expander(domain, out, limits).run_primitive(p, args);
   return out;
 }
 
@@ -547,10 +580,12 @@ Abstraction abstract(const Domain& d, const Expansion& e) {
       const bool main = effects[k].main && !consumed[static_cast<std::size_t>(p)][k];
       auto& into = main ? out.main_effects : out.side_effects;
       auto& from = main ? out.main_from : out.side_from;
+      auto& at = main ? out.main_at : out.side_at;
       const Effect& x = effects[k];
       if (std::none_of(into.begin(), into.end(), [&](const Effect& y) { return y.fluent == x.fluent && y.value == x.value; })) {
         into.push_back(x);
         from.push_back(node(p).label);
+        at.emplace_back(p, static_cast<int>(k));
       }
     }
   }

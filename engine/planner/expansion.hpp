@@ -80,8 +80,15 @@ struct ExpansionLimits {
 /// Expands `task` with its parameters bound to `args` (a variable term for a free parameter;
 /// the restriction of each fresh variable comes from its declared type and, failing that, from
 /// the one characteristic that declares an attribute read on it).
+/// `prebound` binds variables of the task's scopes to objects by their dotted names (`New`,
+/// `put.Front`): the planner binds the variable an action's patient is to the object whose
+/// constraints give the effect it needs.
 [[nodiscard]] Expansion expand(Domain& domain, const model::Task& task, const std::vector<std::optional<ConstId>>& args,
-                               const ExpansionLimits& limits = {});
+                               const ExpansionLimits& limits = {}, const std::map<std::string, ConstId>& prebound = {});
+
+/// One primitive as an expansion of a single leaf (node 0).
+[[nodiscard]] Expansion expand_primitive(Domain& domain, const model::Primitive& p,
+                                         const std::vector<std::optional<ConstId>>& args);
 
 /// Compiles the conditions of one scope; `names` maps its variables to terms, and a variable not
 /// in it becomes a fresh variable of `vars` (and is added).
@@ -97,6 +104,8 @@ struct Abstraction {
   std::vector<Effect> side_effects;
   /// For each abstracted condition and effect, the label of the node it comes from.
   std::vector<std::string> subgoal_from, precondition_from, main_from, side_from;
+  /// For each abstracted effect, the node and the index of the effect in it.
+  std::vector<std::pair<int, int>> main_at, side_at;
   /// The direct subtasks that can start / finish the task (labels), from its own network.
   std::vector<std::string> begin_set, end_set;
 };

@@ -38,6 +38,13 @@ std::optional<NodeId> Network::find(std::string_view name) const {
   return it->second;
 }
 
+void Network::truncate(std::size_t n) {
+  while (nodes_.size() > n) {
+    by_name_.erase(nodes_.back().name);
+    nodes_.pop_back();
+  }
+}
+
 void Network::reset_labels() {
   for (NodeId i = 0; i < size(); ++i) {
     for (NodeId j = 0; j < size(); ++j) rel_[i * stride_ + j] = i == j ? Relation(Base::equal) : Relation::universal();

@@ -52,6 +52,9 @@ class Network {
     return true;
   }
 
+  /// Removes the nodes from `n` on (the newest ones), as if they had never been added.
+  void truncate(std::size_t n);
+
   /// Relates every pair by the universal relation again (nodes stay).
   void reset_labels();
 

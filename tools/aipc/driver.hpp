@@ -30,7 +30,7 @@ struct Options {
   std::string diagnostics = "text";  ///< text | json
   std::string color = "auto";        ///< auto | always | never
   std::string output;                ///< -o FILE; empty: standard output
-  std::uint64_t max_search_nodes = 10'000'000;
+  std::uint64_t max_search_nodes = 0;  ///< 0: each command's own default
   double timeout_seconds = 0;        ///< 0: none
   std::size_t max_input_bytes = 64U << 20U;
   std::size_t max_network_nodes = 4096;

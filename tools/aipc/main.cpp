@@ -6,6 +6,7 @@
 #include "aip/version.hpp"
 #include "driver.hpp"
 #include "language_commands.hpp"
+#include "plan_commands.hpp"
 #include "temporal_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   app.add_option("--color", o.color, "colour diagnostics: auto, always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("-o,--output", o.output, "write the result to FILE (atomically) instead of standard output");
-  app.add_option("--max-nodes", o.max_search_nodes, "search-node limit of each request (default 10000000)");
+  app.add_option("--max-nodes", o.max_search_nodes, "search-node limit of each request (default: 10000000 for temporal searches, 20000 plan refinements)");
   app.add_option("--timeout", o.timeout_seconds, "time limit of each request in seconds (default: none)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-input-bytes", o.max_input_bytes, "largest input file read (default 64 MiB)");
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
 
   aip::cli::add_language_commands(app, driver, exit_code);
   aip::cli::add_temporal_commands(app, driver, exit_code);
+  aip::cli::add_plan_commands(app, driver, exit_code);
 
   try {
     app.parse(argc, argv);

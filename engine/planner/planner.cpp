@@ -1,0 +1,1054 @@
+// The search of the constraint-posting planner. A partial plan is refined in place and every
+// refinement is journalled, so that backtracking restores bindings, agenda, links and the
+// temporal network (through its trail) without copying the plan.
+#include "aip/planner/planner.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "aip/temporal/composition.hpp"
+#include "aip/temporal/path_consistency.hpp"
+
+namespace aip::planner {
+
+std::string_view to_string(Resolution::Kind k) {
+  switch (k) {
+    case Resolution::Kind::demotion: return "demotion";
+    case Resolution::Kind::promotion: return "promotion";
+    case Resolution::Kind::separation: return "separation";
+    case Resolution::Kind::codesignation: return "codesignation";
+    case Resolution::Kind::white_knight: return "white knight";
+  }
+  return "?";
+}
+
+namespace {
+
+using temporal::Base;
+using temporal::NodeId;
+using temporal::Relation;
+
+template <typename Pred>
+constexpr Relation where(Pred pred) {
+  Relation r;
+  for (int x1 = 0; x1 < 4; ++x1)
+    for (int x2 = x1 + 1; x2 < 4; ++x2)
+      for (int y1 = 0; y1 < 4; ++y1)
+        for (int y2 = y1 + 1; y2 < 4; ++y2)
+          if (pred(x1, x2, y1, y2)) r |= temporal::relate(x1, x2, y1, y2);
+  return r;
+}
+
+const Relation ends_before_start = where([](int, int x2, int y1, int) { return x2 <= y1; });
+const Relation ends_before_end = where([](int, int x2, int, int y2) { return x2 < y2; });
+const Relation ends_after_start = where([](int, int x2, int y1, int) { return x2 > y1; });
+
+bool within(Relation have, Relation allowed) { return (have & ~allowed).is_empty(); }
+
+constexpr std::size_t deferred = ~std::size_t{0} - 1;
+constexpr int init_step = 0;
+constexpr int goal_step = 1;
+
+struct Open {
+  int step = 0;
+  Literal lit;
+  bool precondition = false;  ///< establish by reuse only
+  std::vector<int> after;     ///< its establisher must end after each of these (white knights)
+  bool done = false;
+};
+
+struct Threat {
+  int link = 0;
+  int step = 0;
+  bool done = false;
+};
+
+/// A library entry: a primitive on one patient, or a task instance with some variables bound.
+struct Operator {
+  std::string name;
+  Expansion exp;
+  Abstraction abs;
+  std::vector<std::pair<int, int>> mains;  ///< (node, effect) of its main effects
+};
+
+struct Choice {
+  enum class Kind : std::uint8_t { reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind };
+  Kind kind = Kind::reuse;
+  int producer = 0, effect = -1;  ///< reuse
+  Fluent fact;                    ///< initial: the fact used
+  ConstId fact_value = 0;
+  const Operator* op = nullptr;   ///< insert
+  int op_main = 0;                ///< insert: index into op->mains
+  Term a, b;                      ///< separate / codesignate / bind
+};
+
+struct Flaw {
+  enum class Kind : std::uint8_t { none, open, threat } kind = Kind::none;
+  std::size_t index = 0;
+};
+
+class Search {
+ public:
+  Search(Domain& d, const World& w, const PlannerLimits& limits)
+      : d_(d), w_(w), limits_(limits), trace_(std::getenv("AIP_PLAN_TRACE") != nullptr) {
+    for (const auto& [f, v] : w.initial.values()) facts_[f.attr].emplace_back(f, v);
+    for (const model::Characteristic& c : d.model.characteristics) {
+      for (const model::Constraint& k : c.constraints) {
+        for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
+          for (const model::Condition& e : *block) {
+            if (!e.lhs.attrs.empty()) written_.insert(d.symbols.intern(e.lhs.attrs.back()));
+          }
+        }
+      }
+    }
+    // Deterministic order whatever the hash table's.
+    for (auto& [attr, list] : facts_) {
+      std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) {
+        return std::lexicographical_compare(a.first.args.begin(), a.first.args.end(), b.first.args.begin(),
+                                            b.first.args.end(), [](const Term& x, const Term& y) { return x.id < y.id; });
+      });
+    }
+  }
+
+  PlanResult run() {
+    const auto start = std::chrono::steady_clock::now();
+    deadline_ = start + limits_.timeout;
+    PlanResult out;
+    setup();
+    out.status = search(out);
+    out.stats = stats_;
+    if (out.status != PlanResult::Status::found) {
+      out.open_conditions = best_open_;
+      out.open = best_open_.size();
+    }
+    out.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+  }
+
+ private:
+  // --- the partial plan -----------------------------------------------------------------------
+
+  void setup() {
+    vars_ = w_.vars;
+    parent_.resize(vars_.vars.size());
+    for (std::size_t v = 0; v < parent_.size(); ++v) parent_[v] = static_cast<VarId>(v);
+    value_.assign(vars_.vars.size(), std::nullopt);
+    restriction_.resize(vars_.vars.size());
+    for (std::size_t v = 0; v < vars_.vars.size(); ++v) restriction_[v] = vars_.vars[v].restriction;
+    steps_.push_back(PlanStep{"init", nullptr, nullptr, -1, "", {}, {}, {}, {}, -1});
+    steps_.push_back(PlanStep{"goal", nullptr, nullptr, -1, "", {}, {}, {}, {}, -1});
+    net_.add_node("init");
+    net_.add_node("goal");
+    net_.set(init_step, goal_step, ends_before_start);
+    for (const Literal& g : w_.goals) {
+      steps_[goal_step].subgoals.push_back(g);
+      add_open(goal_step, g, false);
+    }
+    if (w_.perform) perform_ok_ = insert_perform(*w_.perform);
+  }
+
+  bool insert_perform(const model::Subtask& call) {
+    std::vector<std::optional<ConstId>> args;
+    for (const model::Path& a : call.args) {
+      if (a.attrs.empty() && a.root.kind == model::Term::Kind::object) args.emplace_back(d_.constants.object(a.root.object));
+      else if (a.attrs.empty() && a.root.kind == model::Term::Kind::value) args.emplace_back(d_.constants.intern(a.root.value));
+      else args.emplace_back(std::nullopt);
+    }
+    Operator& op = perform_op_;
+    op.exp = call.task ? expand(d_, *call.task, args) : expand_primitive(d_, *call.primitive, args);
+    op.name = call.task ? call.task->name : call.primitive->name;
+    if (!op.exp.error.empty()) {
+      failure_ = op.exp.error;
+      return false;
+    }
+    std::vector<temporal::Edge> changed;
+    if (add_expansion(op, -1, changed) < 0 || !propagate(changed)) {
+      failure_ = fmt::format("the task to perform, {}, cannot be placed in the plan", op.name);
+      return false;
+    }
+    return true;
+  }
+
+  void add_open(int step, const Literal& l, bool precondition, std::vector<int> after = {}) {
+    open_.push_back(Open{step, l, precondition, std::move(after), false});
+  }
+
+  // --- journal --------------------------------------------------------------------------------
+
+  enum class Undo : std::uint8_t { parent, value, restriction, open_done, link_active, threat_done };
+  struct Entry {
+    Undo kind;
+    std::uint32_t index;
+    std::uint32_t old = 0;
+    std::optional<ConstId> old_value;
+    const model::Characteristic* old_restriction = nullptr;
+  };
+  struct Mark {
+    std::size_t journal, steps, links, open, threats, resolutions, neq, vars, nodes, trail;
+  };
+
+  Mark mark() const {
+    return {journal_.size(), steps_.size(), links_.size(), open_.size(), threats_.size(), resolutions_.size(),
+            neq_.size(), vars_.vars.size(), net_.size(), trail_.mark()};
+  }
+
+  void rollback(const Mark& m) {
+    while (journal_.size() > m.journal) {
+      const Entry& e = journal_.back();
+      switch (e.kind) {
+        case Undo::parent: parent_[e.index] = e.old; break;
+        case Undo::value: value_[e.index] = e.old_value; break;
+        case Undo::restriction: restriction_[e.index] = e.old_restriction; break;
+        case Undo::open_done: open_[e.index].done = e.old != 0; break;
+        case Undo::link_active: links_[e.index].active = e.old != 0; break;
+        case Undo::threat_done: threats_[e.index].done = e.old != 0; break;
+      }
+      journal_.pop_back();
+    }
+    steps_.resize(m.steps);
+    links_.resize(m.links);
+    open_.resize(m.open);
+    threats_.resize(m.threats);
+    resolutions_.resize(m.resolutions);
+    neq_.resize(m.neq);
+    vars_.vars.resize(m.vars);
+    parent_.resize(m.vars);
+    value_.resize(m.vars);
+    restriction_.resize(m.vars);
+    trail_.undo_to(net_, m.trail);
+    net_.truncate(m.nodes);
+  }
+
+  void set_open_done(std::size_t i) {
+    journal_.push_back({Undo::open_done, static_cast<std::uint32_t>(i), open_[i].done ? 1U : 0U, {}, nullptr});
+    open_[i].done = true;
+  }
+  void set_threat_done(std::size_t i) {
+    journal_.push_back({Undo::threat_done, static_cast<std::uint32_t>(i), threats_[i].done ? 1U : 0U, {}, nullptr});
+    threats_[i].done = true;
+  }
+
+  // --- bindings -------------------------------------------------------------------------------
+
+  VarId fresh(const VarInfo& info) {
+    vars_.vars.push_back(info);
+    const auto v = static_cast<VarId>(parent_.size());
+    parent_.push_back(v);
+    value_.push_back(std::nullopt);
+    restriction_.push_back(info.restriction);
+    return v;
+  }
+
+  VarId root(VarId v) const {
+    while (parent_[v] != v) v = parent_[v];
+    return v;
+  }
+
+  Term resolve(Term t) const {
+    if (!t.is_var()) return t;
+    const VarId r = root(t.id);
+    return value_[r] ? Term::constant(*value_[r]) : Term::var(r);
+  }
+
+  bool violates_neq() const {
+    return std::any_of(neq_.begin(), neq_.end(), [&](const auto& p) { return resolve(p.first) == resolve(p.second); });
+  }
+
+  bool unify(Term a, Term b) {
+    a = resolve(a), b = resolve(b);
+    if (a == b) return true;
+    if (!a.is_var() && !b.is_var()) return false;
+    if (!a.is_var()) std::swap(a, b);  // a is a variable
+    if (!b.is_var()) {
+      if (!has_characteristic(d_, b.id, restriction_[a.id]) && restriction_[a.id]) return false;
+      journal_.push_back({Undo::value, a.id, 0, value_[a.id], nullptr});
+      value_[a.id] = b.id;
+    } else {
+      const model::Characteristic* ra = restriction_[a.id];
+      const model::Characteristic* rb = restriction_[b.id];
+      journal_.push_back({Undo::parent, a.id, parent_[a.id], {}, nullptr});
+      parent_[a.id] = b.id;
+      if (ra && (!rb || ra->derives_from(rb))) {
+        journal_.push_back({Undo::restriction, b.id, 0, {}, rb});
+        restriction_[b.id] = ra;
+      }
+    }
+    return !violates_neq();
+  }
+
+  bool possibly_equal(Term a, Term b) const {
+    a = resolve(a), b = resolve(b);
+    if (a == b) return true;
+    if (!a.is_var() && !b.is_var()) return false;
+    if (!a.is_var()) std::swap(a, b);
+    if (!b.is_var() && restriction_[a.id] && !has_characteristic(d_, b.id, restriction_[a.id])) return false;
+    return std::none_of(neq_.begin(), neq_.end(), [&](const auto& p) {
+      Term x = resolve(p.first), y = resolve(p.second);
+      return (x == a && y == b) || (x == b && y == a);
+    });
+  }
+
+  bool possibly_same(const Fluent& f, const Fluent& g) const {
+    if (f.attr != g.attr || f.args.size() != g.args.size()) return false;
+    for (std::size_t i = 0; i < f.args.size(); ++i) {
+      if (!possibly_equal(f.args[i], g.args[i])) return false;
+    }
+    return true;
+  }
+
+  bool necessarily_same(const Fluent& f, const Fluent& g) const {
+    if (f.attr != g.attr || f.args.size() != g.args.size()) return false;
+    for (std::size_t i = 0; i < f.args.size(); ++i) {
+      if (!(resolve(f.args[i]) == resolve(g.args[i]))) return false;
+    }
+    return true;
+  }
+
+  // A value `v` given to a fluent possibly satisfies `op want`.
+  bool possibly_satisfies(Term v, Op op, Term want) const {
+    if (op == Op::eq) return possibly_equal(v, want);
+    v = resolve(v), want = resolve(want);
+    if (v.is_var() || want.is_var()) return false;  // orderings are decided on known values only
+    return satisfies(d_.constants.value(v.id), op, d_.constants.value(want.id));
+  }
+  bool necessarily_satisfies(Term v, Op op, Term want) const {
+    v = resolve(v), want = resolve(want);
+    if (op == Op::eq) return v == want;
+    if (v.is_var() || want.is_var()) return false;
+    return satisfies(d_.constants.value(v.id), op, d_.constants.value(want.id));
+  }
+
+  bool establish_value(Term v, Op op, Term want) {
+    if (op == Op::eq) return unify(v, want);
+    return necessarily_satisfies(v, op, want);
+  }
+
+  // --- time -----------------------------------------------------------------------------------
+
+  Relation rel(int a, int b) const { return net_.get(static_cast<NodeId>(a), static_cast<NodeId>(b)); }
+
+  void constrain(int a, int b, Relation r, std::vector<temporal::Edge>& changed) {
+    const auto i = static_cast<NodeId>(a), j = static_cast<NodeId>(b);
+    const Relation now = net_.get(i, j) & r;
+    if (now == net_.get(i, j)) return;
+    trail_.record(i, j, net_.get(i, j));
+    net_.set(i, j, now);
+    changed.emplace_back(i, j);
+  }
+
+  bool propagate(const std::vector<temporal::Edge>& changed) {
+    if (changed.empty()) return true;
+    return pc_.propagate(net_, changed, &trail_).consistent;
+  }
+
+  // --- library --------------------------------------------------------------------------------
+
+  const std::vector<const Operator*>& operators_for(Symbol attr) {
+    auto [it, fresh] = by_attr_.try_emplace(attr);
+    if (!fresh) return it->second;
+    std::vector<const Operator*>& list = it->second;
+    auto gives = [&](const model::Characteristic* c, const model::Primitive* p) {
+      for (const model::Constraint& k : c->constraints) {
+        if (k.primitive != p) continue;
+        for (const model::Condition& e : k.conditions.main_effects) {
+          if (!e.lhs.attrs.empty() && d_.symbols.intern(e.lhs.attrs.back()) == attr) return true;
+        }
+      }
+      return false;
+    };
+    auto object_gives = [&](const model::Instance* x, const model::Primitive* p) {
+      return std::any_of(x->linearization.begin(), x->linearization.end(), [&](const auto* c) { return gives(c, p); });
+    };
+    auto keep = [&](Operator op) {
+      if (!op.exp.error.empty()) return;
+      op.abs = abstract(d_, op.exp);
+      for (std::size_t k = 0; k < op.abs.main_effects.size(); ++k) {
+        if (op.abs.main_effects[k].fluent.attr == attr) op.mains.push_back(op.abs.main_at[k]);
+      }
+      if (op.mains.empty()) return;
+      ops_.push_back(std::move(op));
+      list.push_back(&ops_.back());
+    };
+    // Tasks first: a task brings the procedure around the action (getting there, holding it).
+    for (const model::Task& t : d_.model.tasks) {
+      Expansion typed = expand(d_, t, {});
+      if (!typed.error.empty()) continue;
+      keep(Operator{t.name, typed, {}, {}});
+      for (int leaf : typed.leaves()) {
+        const ExpansionNode& n = typed.nodes[static_cast<std::size_t>(leaf)];
+        if (n.primitive->patient < 0) continue;
+        const Term patient = n.args[static_cast<std::size_t>(n.primitive->patient)];
+        if (!patient.is_var()) continue;
+        const VarInfo& v = typed.vars.vars[patient.id];
+        if (v.derived) continue;
+        for (const model::Instance* x : w_.objects) {
+          if (x->is_agent || !object_gives(x, n.primitive)) continue;
+          if (v.restriction && !x->has(v.restriction)) continue;
+          const ConstId c = d_.constants.object(x);
+          std::vector<std::optional<ConstId>> args(t.params.size());
+          std::map<std::string, ConstId> pre;
+          bool param = false;
+          for (std::size_t i = 0; i < t.params.size(); ++i) {
+            if (t.params[i].var == v.name) args[i] = c, param = true;
+          }
+          if (!param) pre[v.name] = c;
+          keep(Operator{fmt::format("{}[{}={}]", t.name, v.name, x->name), expand(d_, t, args, {}, pre), {}, {}});
+        }
+      }
+    }
+    for (const model::Primitive& p : d_.model.primitives) {
+      if (p.patient < 0) continue;
+      for (const model::Instance* x : w_.objects) {
+        if (x->is_agent || !object_gives(x, &p)) continue;
+        std::vector<std::optional<ConstId>> args(p.params.size());
+        args[static_cast<std::size_t>(p.patient)] = d_.constants.object(x);
+        keep(Operator{fmt::format("{}({})", p.name, x->name), expand_primitive(d_, p, args), {}, {}});
+      }
+    }
+    return list;
+  }
+
+  // --- refinements ----------------------------------------------------------------------------
+
+  // Adds the expansion's nodes as steps (the root under `parent`), their network, and their
+  // conditions to the agenda. Returns the step of the expansion's root, or -1.
+  int add_expansion(const Operator& op, int reason, std::vector<temporal::Edge>& changed) {
+    const Expansion& e = op.exp;
+    if (steps_.size() + e.nodes.size() > limits_.max_steps) return -1;
+    std::vector<Term> map(e.vars.vars.size());
+    for (std::size_t v = 0; v < e.vars.vars.size(); ++v) map[v] = Term::var(fresh(e.vars.vars[v]));
+    auto tr = [&](Term t) { return t.is_var() ? map[t.id] : t; };
+    auto tr_fluent = [&](Fluent f) {
+      for (Term& t : f.args) t = tr(t);
+      return f;
+    };
+    const int first = static_cast<int>(steps_.size());
+    for (const ExpansionNode& n : e.nodes) {
+      PlanStep s;
+      const std::string base = n.task ? n.task->name : n.primitive->name;
+      // Numbered by how many steps of that name the plan has, so that names do not depend on
+      // the branches the search tried and undid.
+      const auto same = std::count_if(steps_.begin(), steps_.end(), [&](const PlanStep& x) {
+        return (x.task == n.task && x.primitive == n.primitive);
+      });
+      s.name = fmt::format("{}-{}", base, same + 1);
+      s.primitive = n.primitive;
+      s.task = n.task;
+      s.parent = n.parent >= 0 ? first + n.parent : -1;
+      s.label = n.label.substr(n.label.rfind('.') == std::string::npos ? 0 : n.label.rfind('.') + 1);
+      for (const Term& t : n.args) s.args.push_back(tr(t));
+      for (Literal l : n.subgoals) {
+        l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
+        s.subgoals.push_back(l);
+      }
+      for (Literal l : n.preconditions) {
+        l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
+        s.preconditions.push_back(l);
+      }
+      for (Effect x : n.effects) {
+        x.fluent = tr_fluent(x.fluent), x.value = tr(x.value);
+        s.effects.push_back(x);
+      }
+      if (n.parent < 0) s.reason = reason;
+      steps_.push_back(std::move(s));
+      net_.add_node(steps_.back().name);
+    }
+    for (std::size_t a = 0; a < e.nodes.size(); ++a) {
+      const int sa = first + static_cast<int>(a);
+      constrain(init_step, sa, ends_before_start, changed);
+      constrain(sa, goal_step, ends_before_start, changed);
+      for (std::size_t b = a + 1; b < e.nodes.size(); ++b) {
+        constrain(sa, first + static_cast<int>(b),
+                  e.network.get(static_cast<NodeId>(a), static_cast<NodeId>(b)), changed);
+      }
+    }
+    for (std::size_t a = 0; a < e.nodes.size(); ++a) {
+      const int s = first + static_cast<int>(a);
+      for (const Literal& l : steps_[static_cast<std::size_t>(s)].preconditions) add_open(s, l, true);
+      for (const Literal& l : steps_[static_cast<std::size_t>(s)].subgoals) add_open(s, l, false);
+    }
+    // New steps may threaten every link there is.
+    for (std::size_t s = static_cast<std::size_t>(first); s < steps_.size(); ++s) {
+      if (steps_[s].effects.empty()) continue;
+      for (std::size_t k = 0; k < links_.size(); ++k) threats_.push_back({static_cast<int>(k), static_cast<int>(s), false});
+    }
+    return first;
+  }
+
+  int add_link(int producer, int effect, int consumer, const Literal& l) {
+    links_.push_back(CausalLink{producer, effect, consumer, l, true});
+    const int k = static_cast<int>(links_.size() - 1);
+    for (std::size_t s = 2; s < steps_.size(); ++s) {
+      if (!steps_[s].effects.empty()) threats_.push_back({k, static_cast<int>(s), false});
+    }
+    return k;
+  }
+
+  bool can_precede(int p, const Open& o) const {
+    if (p == o.step || (rel(p, o.step) & ends_before_start).is_empty()) return false;
+    return std::all_of(o.after.begin(), o.after.end(), [&](int t) { return t != p && !(rel(t, p) & ends_before_end).is_empty(); });
+  }
+
+  std::vector<Choice> alternatives_open(std::size_t i) {
+    const Open& o = open_[i];
+    std::vector<Choice> out;
+    const Literal& l = o.lit;
+    if (l.binding) {
+      if (l.op == Op::eq) out.push_back(Choice{Choice::Kind::bind, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.value});
+      else if (l.op == Op::ne) out.push_back(Choice{Choice::Kind::separate, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.value});
+      else if (necessarily_satisfies(l.fluent.args[0], l.op, l.value)) out.push_back(Choice{Choice::Kind::bind, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.fluent.args[0]});
+      return out;
+    }
+    // Reuse: the newest steps first, which keeps the work on one object together.
+    for (std::size_t s = steps_.size(); s-- > 2;) {
+      const PlanStep& p = steps_[s];
+      for (std::size_t k = 0; k < p.effects.size(); ++k) {
+        const Effect& x = p.effects[k];
+        if (!possibly_same(x.fluent, l.fluent) || !possibly_satisfies(x.value, l.op, l.value)) continue;
+        if (!can_precede(static_cast<int>(s), o)) continue;
+        out.push_back(Choice{Choice::Kind::reuse, static_cast<int>(s), static_cast<int>(k), {}, 0, nullptr, 0, {}, {}});
+      }
+    }
+    if (o.after.empty()) {
+      if (auto it = facts_.find(l.fluent.attr); it != facts_.end()) {
+        for (const auto& [f, v] : it->second) {
+          if (!possibly_same(f, l.fluent) || !possibly_satisfies(Term::constant(v), l.op, l.value)) continue;
+          out.push_back(Choice{Choice::Kind::initial, 0, -1, f, v, nullptr, 0, {}, {}});
+        }
+      }
+    }
+    if (o.precondition || loops(o.step, l)) return out;
+    // Insertion: the smallest operators first (a primitive before a task that contains it: the
+    // least commitment), and among equals the one whose main effects give the most open
+    // conditions.
+    std::vector<std::pair<std::pair<std::size_t, int>, Choice>> inserts;
+    for (const Operator* op : operators_for(l.fluent.attr)) {
+      for (std::size_t m = 0; m < op->mains.size(); ++m) {
+        const auto [node, eff] = op->mains[m];
+        const Effect& x = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)];
+        if (!compatible(x.fluent, l.fluent) || !compatible_value(x.value, l)) continue;
+        int gives = 0;
+        for (const Open& other : open_) {
+          if (other.done || other.lit.binding || other.precondition) continue;
+          for (const auto& [n2, e2] : op->mains) {
+            const Effect& y = op->exp.nodes[static_cast<std::size_t>(n2)].effects[static_cast<std::size_t>(e2)];
+            if (compatible(y.fluent, other.lit.fluent) && compatible_value(y.value, other.lit)) {
+              ++gives;
+              break;
+            }
+          }
+        }
+        inserts.push_back({{op->exp.nodes.size(), -gives}, Choice{Choice::Kind::insert, 0, -1, {}, 0, op, static_cast<int>(m), {}, {}}});
+      }
+    }
+    std::stable_sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [key, c] : inserts) out.push_back(c);
+    return out;
+  }
+
+  // An operator's term (in its own space) and a plan term may denote the same thing.
+  bool compatible(const Fluent& op_fluent, const Fluent& plan_fluent) const {
+    if (op_fluent.attr != plan_fluent.attr || op_fluent.args.size() != plan_fluent.args.size()) return false;
+    for (std::size_t i = 0; i < op_fluent.args.size(); ++i) {
+      if (!compatible_term(op_fluent.args[i], plan_fluent.args[i])) return false;
+    }
+    return true;
+  }
+  bool compatible_term(Term op_term, Term plan_term) const {
+    if (op_term.is_var()) return true;
+    plan_term = resolve(plan_term);
+    return plan_term.is_var() || plan_term == op_term;
+  }
+  bool compatible_value(Term op_value, const Literal& l) const {
+    if (l.op == Op::eq) return compatible_term(op_value, l.value);
+    Term want = resolve(l.value);
+    if (op_value.is_var() || want.is_var()) return false;
+    return satisfies(d_.constants.value(op_value.id), l.op, d_.constants.value(want.id));
+  }
+
+  bool apply_open(std::size_t i, const Choice& c) {
+    Open o = open_[i];
+    set_open_done(i);
+    std::vector<temporal::Edge> changed;
+    switch (c.kind) {
+      case Choice::Kind::bind: return unify(c.a, c.b);
+      case Choice::Kind::separate: {
+        if (resolve(c.a) == resolve(c.b)) return false;
+        neq_.emplace_back(c.a, c.b);
+        return true;
+      }
+      case Choice::Kind::reuse: {
+        const Effect x = steps_[static_cast<std::size_t>(c.producer)].effects[static_cast<std::size_t>(c.effect)];
+        if (!unify_fluents(x.fluent, o.lit.fluent) || !establish_value(x.value, o.lit.op, o.lit.value)) return false;
+        constrain(c.producer, o.step, ends_before_start, changed);
+        for (int t : o.after) constrain(t, c.producer, ends_before_end, changed);
+        if (!propagate(changed)) return false;
+        add_link(c.producer, c.effect, o.step, o.lit);
+        return true;
+      }
+      case Choice::Kind::initial: {
+        if (!unify_fluents(c.fact, o.lit.fluent) || !establish_value(Term::constant(c.fact_value), o.lit.op, o.lit.value)) {
+          return false;
+        }
+        add_link(init_step, -1, o.step, o.lit);
+        return true;
+      }
+      case Choice::Kind::insert: {
+        const int first = add_expansion(*c.op, static_cast<int>(links_.size()), changed);
+        if (first < 0) return false;
+        const auto [node, eff] = c.op->mains[static_cast<std::size_t>(c.op_main)];
+        const int producer = first + node;
+        const Effect x = steps_[static_cast<std::size_t>(producer)].effects[static_cast<std::size_t>(eff)];
+        if (!unify_fluents(x.fluent, o.lit.fluent) || !establish_value(x.value, o.lit.op, o.lit.value)) return false;
+        constrain(producer, o.step, ends_before_start, changed);
+        for (int t : o.after) constrain(t, producer, ends_before_end, changed);
+        if (!propagate(changed)) return false;
+        add_link(producer, eff, o.step, o.lit);
+        return true;
+      }
+      default: return false;
+    }
+  }
+
+  bool unify_fluents(const Fluent& a, const Fluent& b) {
+    if (a.attr != b.attr || a.args.size() != b.args.size()) return false;
+    for (std::size_t i = 0; i < a.args.size(); ++i) {
+      if (!unify(a.args[i], b.args[i])) return false;
+    }
+    return true;
+  }
+
+  // --- threats --------------------------------------------------------------------------------
+
+  // The effect of step t that may defeat the link, or -1.
+  int threat_effect(const Threat& th) const {
+    const CausalLink& k = links_[static_cast<std::size_t>(th.link)];
+    if (!k.active || th.step == k.producer || th.step == k.consumer) return -1;
+    const PlanStep& t = steps_[static_cast<std::size_t>(th.step)];
+    for (std::size_t e = 0; e < t.effects.size(); ++e) {
+      const Effect& x = t.effects[e];
+      if (!possibly_same(x.fluent, k.condition.fluent)) continue;
+      if (necessarily_satisfies(x.value, k.condition.op, k.condition.value)) continue;
+      const bool before = k.producer != init_step && within(rel(th.step, k.producer), ends_before_end);
+      const bool after = within(rel(th.step, k.consumer), ends_after_start);
+      if (before || after) continue;
+      return static_cast<int>(e);
+    }
+    return -1;
+  }
+
+  std::vector<Choice> alternatives_threat(const Threat& th) {
+    std::vector<Choice> out;
+    const CausalLink& k = links_[static_cast<std::size_t>(th.link)];
+    const Effect& x = steps_[static_cast<std::size_t>(th.step)].effects[static_cast<std::size_t>(threat_effect(th))];
+    // Promotion first: it keeps the threat after the consumer and the most parallelism.
+    out.push_back(Choice{Choice::Kind::promote, 0, -1, {}, 0, nullptr, 0, {}, {}});
+    if (k.producer != init_step) out.push_back(Choice{Choice::Kind::demote, 0, -1, {}, 0, nullptr, 0, {}, {}});
+    for (std::size_t i = 0; i < x.fluent.args.size(); ++i) {
+      if (!(resolve(x.fluent.args[i]) == resolve(k.condition.fluent.args[i]))) {
+        out.push_back(Choice{Choice::Kind::separate, 0, -1, {}, 0, nullptr, 0, x.fluent.args[i], k.condition.fluent.args[i]});
+      }
+    }
+    if (k.condition.op == Op::eq && possibly_equal(x.value, k.condition.value)) {
+      out.push_back(Choice{Choice::Kind::codesignate, 0, -1, {}, 0, nullptr, 0, x.value, k.condition.value});
+    }
+    out.push_back(Choice{Choice::Kind::white_knight, 0, -1, {}, 0, nullptr, 0, {}, {}});
+    return out;
+  }
+
+  bool apply_threat(std::size_t i, const Choice& c) {
+    const Threat th = threats_[i];
+    set_threat_done(i);
+    const CausalLink k = links_[static_cast<std::size_t>(th.link)];
+    std::vector<temporal::Edge> changed;
+    Resolution r{Resolution::Kind::promotion, th.step, th.link};
+    switch (c.kind) {
+      case Choice::Kind::promote: constrain(th.step, k.consumer, ends_after_start, changed); break;
+      case Choice::Kind::demote:
+        r.kind = Resolution::Kind::demotion;
+        constrain(th.step, k.producer, ends_before_end, changed);
+        break;
+      case Choice::Kind::separate:
+        r.kind = Resolution::Kind::separation;
+        if (resolve(c.a) == resolve(c.b)) return false;
+        neq_.emplace_back(c.a, c.b);
+        break;
+      case Choice::Kind::codesignate:
+        r.kind = Resolution::Kind::codesignation;
+        if (!unify(c.a, c.b)) return false;
+        break;
+      case Choice::Kind::white_knight: {
+        r.kind = Resolution::Kind::white_knight;
+        journal_.push_back({Undo::link_active, static_cast<std::uint32_t>(th.link), 1U, {}, nullptr});
+        links_[static_cast<std::size_t>(th.link)].active = false;
+        std::vector<int> after;
+        for (const Open& o : open_) {
+          if (o.step == k.consumer && o.done && o.lit.fluent == k.condition.fluent && o.lit.value == k.condition.value) after = o.after;
+        }
+        after.push_back(th.step);
+        add_open(k.consumer, k.condition, is_precondition(k), std::move(after));
+        break;
+      }
+      default: return false;
+    }
+    if (!propagate(changed)) return false;
+    resolutions_.push_back(r);
+    return true;
+  }
+
+  bool is_precondition(const CausalLink& k) const {
+    const PlanStep& c = steps_[static_cast<std::size_t>(k.consumer)];
+    return std::any_of(c.preconditions.begin(), c.preconditions.end(), [&](const Literal& l) {
+      return l.fluent == k.condition.fluent && l.value == k.condition.value && l.op == k.condition.op;
+    });
+  }
+
+  // --- flaw selection -------------------------------------------------------------------------
+
+  // Threats first (they only narrow), then binding constraints, then the open condition with
+  // the fewest ways to achieve it (least-cost flaw repair: a forced or impossible choice is
+  // made before any free one, so an early binding does not pick among objects blindly), the
+  // newest of equals, which finishes the work around one step before starting another.
+  Flaw select() {
+    for (std::size_t i = 0; i < threats_.size(); ++i) {
+      if (threats_[i].done) continue;
+      if (threat_effect(threats_[i]) < 0) {
+        set_threat_done(i);  // no longer possible: orders and bindings only narrow
+        continue;
+      }
+      return {Flaw::Kind::threat, i};
+    }
+    std::optional<std::size_t> best;
+    std::size_t best_count = ~std::size_t{0};
+    for (std::size_t i = open_.size(); i-- > 0;) {
+      const Open& o = open_[i];
+      if (o.done) continue;
+      if (o.lit.binding) return {Flaw::Kind::open, i};
+      const std::size_t n = count_alternatives(o, best_count);
+      if (n < best_count) {
+        best = i, best_count = n;
+        if (n == 0) break;
+      }
+    }
+    if (best) return {Flaw::Kind::open, *best};
+    return {};
+  }
+
+  // How hard `o` is to achieve now: the number of effects already in the plan and of initial
+  // facts that could give it; failing those, 1000 plus the number of operators that could be
+  // inserted for it (any insertion commits more than any reuse). A condition nothing can give
+  // now, but that a side effect of some action writes, is deferred: a step inserted for
+  // another reason may give it (pcb's push needs its slot free, which only pulling the old
+  // board does, as a side effect). It is taken up last.
+  std::size_t count_alternatives(const Open& o, std::size_t cap) {
+    std::size_t n = 0;
+    const Literal& l = o.lit;
+    for (std::size_t s = steps_.size(); s-- > 2 && n < cap;) {
+      for (const Effect& x : steps_[s].effects) {
+        if (possibly_same(x.fluent, l.fluent) && possibly_satisfies(x.value, l.op, l.value) &&
+            can_precede(static_cast<int>(s), o)) {
+          ++n;
+        }
+      }
+    }
+    if (o.after.empty() && n < cap) {
+      if (auto it = facts_.find(l.fluent.attr); it != facts_.end()) {
+        for (const auto& [f, v] : it->second) {
+          if (possibly_same(f, l.fluent) && possibly_satisfies(Term::constant(v), l.op, l.value) && ++n >= cap) break;
+        }
+      }
+    }
+    if (n > 0 || cap <= 1000) return n;
+    if (!o.precondition) {
+      for (const Operator* op : operators_for(l.fluent.attr)) {
+        for (const auto& [node, eff] : op->mains) {
+          const Effect& x = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)];
+          if (compatible(x.fluent, l.fluent) && compatible_value(x.value, l)) {
+            ++n;
+            break;
+          }
+        }
+      }
+      if (n > 0) return 1000 + n;
+    }
+    return written_.count(l.fluent.attr) ? deferred : 0;
+  }
+
+  // True if achieving `l` for `step` by a new step would repeat a condition that a step the
+  // chain of reasons leads back to was inserted for: a backward search going round in a loop.
+  bool loops(int step, const Literal& l) const {
+    for (int s = step, guard = 0; s >= 2 && guard < 10'000; ++guard) {
+      int top = s;
+      while (steps_[static_cast<std::size_t>(top)].parent >= 0) top = steps_[static_cast<std::size_t>(top)].parent;
+      const int reason = steps_[static_cast<std::size_t>(top)].reason;
+      if (reason < 0 || static_cast<std::size_t>(reason) >= links_.size()) return false;
+      const CausalLink& k = links_[static_cast<std::size_t>(reason)];
+      if (k.condition.op == l.op && necessarily_same(k.condition.fluent, l.fluent) &&
+          resolve(k.condition.value) == resolve(l.value)) {
+        return true;
+      }
+      s = k.consumer;
+    }
+    return false;
+  }
+
+  std::size_t open_count() const {
+    return static_cast<std::size_t>(std::count_if(open_.begin(), open_.end(), [](const Open& o) { return !o.done; }));
+  }
+
+  std::string describe(const Open& o, const Plan& p) const {
+    return fmt::format("{} for {}", to_string(d_, p, o.lit), steps_[static_cast<std::size_t>(o.step)].name);
+  }
+
+  // --- the search -----------------------------------------------------------------------------
+
+  struct Frame {
+    Mark mark;
+    Flaw flaw;
+    std::vector<Choice> choices;
+    std::size_t next = 0;
+  };
+
+  std::string trace_text(const Frame& f, const Choice& c) const {
+    Plan p = snapshot();
+    std::string flaw;
+    if (f.flaw.kind == Flaw::Kind::open) {
+      flaw = describe(open_[f.flaw.index], p);
+    } else {
+      const Threat& t = threats_[f.flaw.index];
+      flaw = fmt::format("threat {} to {}", steps_[static_cast<std::size_t>(t.step)].name,
+                         to_string(d_, p, links_[static_cast<std::size_t>(t.link)].condition));
+    }
+    static constexpr const char* kinds[] = {"reuse", "initial", "insert", "demote", "promote", "separate", "codesignate", "white knight", "bind"};
+    std::string how = kinds[static_cast<int>(c.kind)];
+    if (c.kind == Choice::Kind::insert) how += " " + c.op->name;
+    if (c.kind == Choice::Kind::reuse) how += " " + steps_[static_cast<std::size_t>(c.producer)].name;
+    return fmt::format("[{}/{}] {}: {}", f.next, f.choices.size(), flaw, how);
+  }
+
+  bool out_of_limits(std::string& why) {
+    if (stats_.nodes >= limits_.max_nodes) {
+      why = fmt::format("the search-node limit ({}) was reached", limits_.max_nodes);
+      return true;
+    }
+    if (limits_.timeout.count() > 0 && (stats_.nodes & 0x3FU) == 0 && std::chrono::steady_clock::now() >= deadline_) {
+      why = fmt::format("the time limit ({} ms) was reached", limits_.timeout.count());
+      return true;
+    }
+    return false;
+  }
+
+  PlanResult::Status search(PlanResult& out) {
+    if (!perform_ok_) {
+      out.failure = failure_;
+      out.plan = snapshot();
+      return PlanResult::Status::no_plan;
+    }
+    std::vector<Frame> stack;
+    std::size_t best_depth = 0;
+    while (true) {
+      std::string why;
+      if (out_of_limits(why)) {
+        out.limit = why;
+        out.plan = best_.steps.empty() ? snapshot() : best_;
+        out.failure = nearest_failure_;
+        return PlanResult::Status::limit;
+      }
+      Flaw f = select();
+      bool descend = true;
+      if (f.kind == Flaw::Kind::none) {
+        if (finish(out)) return PlanResult::Status::found;
+        descend = false;  // not groundable or not executable: try other choices
+      }
+      if (descend) {
+        Frame fr{mark(), f, f.kind == Flaw::Kind::open ? alternatives_open(f.index) : alternatives_threat(threats_[f.index]), 0};
+        // The nearest partial plan: the deepest one, with the most refinements committed.
+        if (stack.size() >= best_depth) {
+          best_depth = stack.size() + 1;
+          best_ = snapshot();
+          best_open_.clear();
+          for (const Open& o : open_) {
+            if (!o.done) best_open_.push_back(describe(o, best_));
+          }
+          nearest_failure_.clear();
+        }
+        if (fr.choices.empty() && f.kind == Flaw::Kind::open && nearest_failure_.empty()) {
+          const Open& o = open_[f.index];
+          nearest_failure_ = fmt::format("no step can achieve {}{}", describe(o, snapshot()),
+                                         o.precondition ? " (a precondition: it must already hold)" : "");
+        }
+        stack.push_back(std::move(fr));
+      }
+      // Take the next choice of the newest frame with one left.
+      bool applied = false;
+      while (!stack.empty() && !applied) {
+        Frame& top = stack.back();
+        rollback(top.mark);
+        if (top.next == top.choices.size()) {
+          stack.pop_back();
+          ++stats_.backtracks;
+          continue;
+        }
+        const Choice& c = top.choices[top.next++];
+        ++stats_.nodes;
+        const std::string what = trace_ ? trace_text(top, c) : std::string();
+        applied = top.flaw.kind == Flaw::Kind::open ? apply_open(top.flaw.index, c) : apply_threat(top.flaw.index, c);
+        if (trace_) std::fprintf(stderr, "%*s%s%s\n", static_cast<int>(stack.size()), "", what.c_str(), applied ? "" : "  FAILED");
+        if (!applied) rollback(top.mark);
+      }
+      if (!applied) {
+        out.plan = best_.steps.empty() ? snapshot() : best_;
+        out.failure = nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_;
+        return PlanResult::Status::no_plan;
+      }
+    }
+  }
+
+  // Grounds the remaining variables (each to the first object its class allows) and has the
+  // checker execute the plan; false if either fails.
+  bool finish(PlanResult& out) {
+    const Mark m = mark();
+    for (VarId v = 0; v < vars_.vars.size(); ++v) {
+      Term r = resolve(Term::var(v));
+      if (!r.is_var()) continue;
+      bool bound = false;
+      for (const model::Instance* x : w_.objects) {
+        if (restriction_[r.id] && !x->has(restriction_[r.id])) continue;
+        const Mark before = mark();
+        if (unify(r, Term::constant(d_.constants.object(x)))) {
+          bound = true;
+          break;
+        }
+        rollback(before);
+      }
+      if (!bound) {
+        rollback(m);
+        if (nearest_failure_.empty()) nearest_failure_ = fmt::format("nothing can be {}", vars_.vars[v].name);
+        return false;
+      }
+    }
+    Plan p = snapshot();
+    std::vector<GroundCondition> goals;
+    GroundPlan g = ground(d_, p, &goals);
+    CheckResult c = check_plan(d_, w_.initial, g, goals);
+    if (!c.ok) {
+      rollback(m);
+      if (nearest_failure_.empty()) nearest_failure_ = "a complete plan failed the check: " + c.failure;
+      return false;
+    }
+    out.plan = std::move(p);
+    out.check = c;
+    return true;
+  }
+
+  Plan snapshot() const {
+    Plan p;
+    p.steps = steps_;
+    p.links = links_;
+    p.resolutions = resolutions_;
+    p.network = net_;
+    p.vars = vars_;
+    for (VarId v = 0; v < vars_.vars.size(); ++v) p.values.push_back(resolve(Term::var(v)));
+    return p;
+  }
+
+  Domain& d_;
+  const World& w_;
+  PlannerLimits limits_;
+  std::chrono::steady_clock::time_point deadline_;
+  PlanStats stats_;
+  bool trace_ = false;
+
+  std::map<Symbol, std::vector<std::pair<Fluent, ConstId>>> facts_;
+  std::map<Symbol, std::vector<const Operator*>> by_attr_;
+  std::set<Symbol> written_;  ///< attributes some action's effect writes
+  std::deque<Operator> ops_;
+  Operator perform_op_;
+  bool perform_ok_ = true;
+  std::string failure_, nearest_failure_;
+  Plan best_;
+  std::vector<std::string> best_open_;
+
+  std::vector<PlanStep> steps_;
+  std::vector<CausalLink> links_;
+  std::vector<Open> open_;
+  std::vector<Threat> threats_;
+  std::vector<Resolution> resolutions_;
+  VarSpace vars_;
+  std::vector<VarId> parent_;
+  std::vector<std::optional<ConstId>> value_;
+  std::vector<const model::Characteristic*> restriction_;
+  std::vector<std::pair<Term, Term>> neq_;
+  temporal::Network net_;
+  temporal::Trail trail_;
+  temporal::PathConsistency pc_;
+  std::vector<Entry> journal_;
+};
+
+}  // namespace
+
+PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits) {
+  return Search(d, world, limits).run();
+}
+
+std::string to_string(const Domain& d, const Plan& p, const Term& t) {
+  const Term v = t.is_var() && t.id < p.values.size() ? p.values[t.id] : t;
+  return to_string(d, p.vars, v);
+}
+
+std::string to_string(const Domain& d, const Plan& p, const Literal& l) {
+  Literal b = l;
+  for (Term& t : b.fluent.args) t = t.is_var() && t.id < p.values.size() ? p.values[t.id] : t;
+  if (b.value.is_var() && b.value.id < p.values.size()) b.value = p.values[b.value.id];
+  return to_string(d, p.vars, b);
+}
+
+std::string call_text(const Domain& d, const Plan& p, const PlanStep& s) {
+  std::string out = s.task ? s.task->name : s.primitive ? s.primitive->name : s.name;
+  out += "(";
+  for (std::size_t i = 0; i < s.args.size(); ++i) out += (i ? ", " : "") + to_string(d, p, s.args[i]);
+  return out + ")";
+}
+
+GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* goals) {
+  auto value = [&](Term t) { return t.is_var() && t.id < p.values.size() ? p.values[t.id] : t; };
+  auto ground_fluent = [&](Fluent f) {
+    for (Term& t : f.args) t = value(t);
+    return f;
+  };
+  auto condition = [&](const Literal& l) {
+    GroundCondition c;
+    c.fluent = ground_fluent(l.fluent);
+    c.op = l.op;
+    c.value = value(l.value).id;
+    c.binding = l.binding;
+    if (l.binding) c.lhs = value(l.fluent.args.at(0)).id;
+    c.text = to_string(d, p, l);
+    return c;
+  };
+  GroundPlan g;
+  g.network = p.network;
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    const PlanStep& s = p.steps[i];
+    GroundStep gs;
+    gs.name = i < 2 ? s.name : s.name + " " + call_text(d, p, s);
+    if (i != 1) {  // the goal's conditions are checked at the end, after every effect
+      for (const Literal& l : s.subgoals) gs.conditions.push_back(condition(l));
+      for (const Literal& l : s.preconditions) gs.conditions.push_back(condition(l));
+    }
+    for (const Effect& x : s.effects) gs.effects.emplace_back(ground_fluent(x.fluent), value(x.value).id);
+    g.steps.push_back(std::move(gs));
+  }
+  if (goals) {
+    for (const Literal& l : p.steps.at(1).subgoals) goals->push_back(condition(l));
+  }
+  return g;
+}
+
+}  // namespace aip::planner

@@ -1,0 +1,93 @@
+// The constraint-posting planner (paper §4, Fig. 6): from a world and its goal, a hierarchical
+// temporal network of task instances whose every condition is established by a causal link and
+// protected from every step that could defeat it. docs/planner.md describes the algorithm.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aip/planner/check.hpp"
+#include "aip/planner/world.hpp"
+
+namespace aip::planner {
+
+struct PlannerLimits {
+  std::uint64_t max_nodes = 200'000;     ///< refinements tried
+  std::chrono::milliseconds timeout{0};  ///< wall clock; 0: none
+  std::size_t max_steps = 5'000;         ///< steps of one partial plan
+};
+
+/// A step of a plan: a primitive or a higher-level task instance. Steps 0 and 1 are the
+/// initial state (it ends before every step starts) and the goal (it starts after all end).
+struct PlanStep {
+  std::string name;  ///< unique in the plan: `grasp-3`, `remove-1`; "init" and "goal"
+  const model::Primitive* primitive = nullptr;
+  const model::Task* task = nullptr;
+  int parent = -1;    ///< the higher-level step it is a subtask of, or -1
+  std::string label;  ///< its subtask label in the parent task
+  std::vector<Term> args;
+  std::vector<Literal> subgoals, preconditions;
+  std::vector<Effect> effects;
+  int reason = -1;  ///< for an inserted top step: the link it was inserted to give
+};
+
+/// `producer` gives `condition` to `consumer`; effect -1 means the initial state gives it.
+struct CausalLink {
+  int producer = 0;
+  int effect = -1;
+  int consumer = 0;
+  Literal condition;
+  bool active = true;  ///< false once replaced by a later establisher (a white knight)
+};
+
+/// How a threat was resolved, for the rationale.
+struct Resolution {
+  enum class Kind : std::uint8_t { demotion, promotion, separation, codesignation, white_knight };
+  Kind kind = Kind::promotion;
+  int threat = 0;  ///< the step that could defeat the link
+  int link = 0;
+};
+
+[[nodiscard]] std::string_view to_string(Resolution::Kind k);
+
+struct Plan {
+  std::vector<PlanStep> steps;
+  std::vector<CausalLink> links;
+  std::vector<Resolution> resolutions;
+  temporal::Network network;  ///< over steps (node i is step i), path-consistent
+  VarSpace vars;
+  std::vector<Term> values;  ///< every variable's binding at the end: a constant, or itself
+};
+
+struct PlanStats {
+  std::uint64_t nodes = 0;       ///< refinements tried
+  std::uint64_t backtracks = 0;  ///< refinements undone
+  double milliseconds = 0;
+};
+
+struct PlanResult {
+  enum class Status : std::uint8_t { found, no_plan, limit };
+  Status status = Status::no_plan;
+  Plan plan;              ///< found: the plan; otherwise the nearest partial plan (fewest open conditions)
+  std::string failure;    ///< otherwise: which condition could not be achieved, and why
+  std::string limit;      ///< for limit: which limit stopped the search
+  std::size_t open = 0;   ///< open conditions left in `plan` (0 when found)
+  std::vector<std::string> open_conditions;  ///< otherwise: those of the nearest partial plan
+  PlanStats stats;
+  CheckResult check;      ///< the independent checker's verdict on the plan found
+};
+
+[[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits = {});
+
+/// A term as bound in the plan: the object or value, or the variable's name.
+[[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Term& t);
+[[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Literal& l);
+/// `grasp(board-7)`, `install(board-9, slot-3)`.
+[[nodiscard]] std::string call_text(const Domain& d, const Plan& p, const PlanStep& s);
+
+/// The plan as ground steps and its network, for the checker.
+[[nodiscard]] GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* goals);
+
+}  // namespace aip::planner

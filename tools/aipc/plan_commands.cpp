@@ -1,0 +1,140 @@
+// aipc plan: the agent-independent plan of one problem.
+#include "plan_commands.hpp"
+
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "aip/model/sema.hpp"
+#include "aip/planner/planner.hpp"
+#include "aip/support/suggest.hpp"
+
+namespace aip::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::vector<std::string> files;
+  std::string problem;
+  std::string format = "text";
+};
+
+std::string relation_text(temporal::Relation r) { return temporal::to_string(r); }
+
+// The hierarchy, each step under its parent, then the relations between siblings.
+std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
+  const planner::Plan& p = r.plan;
+  std::string out;
+  std::size_t primitives = 0;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) primitives += p.steps[i].primitive ? 1 : 0;
+  out += fmt::format("plan for {}: {} steps ({} primitive), {} causal links, {} threats resolved\n", problem.name,
+                     p.steps.size() - 2, primitives, std::count_if(p.links.begin(), p.links.end(), [](const auto& l) {
+                       return l.active;
+                     }),
+                     p.resolutions.size());
+  for (const std::string& o : r.open_conditions) out += "  open: " + o + "\n";
+  std::vector<std::vector<int>> children(p.steps.size());
+  std::vector<int> top;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const int parent = p.steps[i].parent;
+    if (parent < 0) top.push_back(static_cast<int>(i));
+    else children[static_cast<std::size_t>(parent)].push_back(static_cast<int>(i));
+  }
+  auto siblings = [&](const std::vector<int>& group, const std::string& indent) {
+    for (std::size_t a = 0; a < group.size(); ++a) {
+      for (std::size_t b = a + 1; b < group.size(); ++b) {
+        temporal::Relation rel = p.network.get(static_cast<temporal::NodeId>(group[a]), static_cast<temporal::NodeId>(group[b]));
+        if (rel.is_universal()) continue;
+        out += fmt::format("{}{} {} {}\n", indent, p.steps[static_cast<std::size_t>(group[a])].name, relation_text(rel),
+                           p.steps[static_cast<std::size_t>(group[b])].name);
+      }
+    }
+  };
+  std::vector<std::pair<int, int>> stack;  // (step, depth), explicit: a deep hierarchy cannot overflow
+  for (auto it = top.rbegin(); it != top.rend(); ++it) stack.emplace_back(*it, 1);
+  out += "steps\n";
+  while (!stack.empty()) {
+    auto [s, depth] = stack.back();
+    stack.pop_back();
+    const planner::PlanStep& st = p.steps[static_cast<std::size_t>(s)];
+    const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+    out += fmt::format("{}{} = {}{}\n", indent, st.name, st.label.empty() ? "" : st.label + ": ", planner::call_text(d, p, st));
+    const auto& kids = children[static_cast<std::size_t>(s)];
+    for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.emplace_back(*it, depth + 1);
+  }
+  out += "order\n";
+  siblings(top, "  ");
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    if (children[i].size() > 1) siblings(children[i], "  ");
+  }
+  return out;
+}
+
+int plan(Driver& d, const PlanArgs& args) {
+  model::Model m = model::analyse(args.files, d.sources, d.diags, d.sema_options());
+  if (d.failed_to_load() || d.diags.has_errors()) {
+    d.flush_diagnostics();
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
+  }
+  const model::Problem* problem = nullptr;
+  if (!args.problem.empty()) {
+    problem = m.problem(args.problem);
+    if (!problem) {
+      std::vector<std::string> names;
+      for (const model::Problem& p : m.problems) names.push_back(p.name);
+      if (auto s = support::closest(args.problem, names)) d.diags.report(diag::DiagId::plan_unknown_problem_suggest, {}, args.problem, *s);
+      else d.diags.report(diag::DiagId::plan_unknown_problem, {}, args.problem);
+    }
+  } else if (m.problems.size() == 1) {
+    problem = &m.problems.front();
+  } else if (m.problems.empty()) {
+    d.diags.report(diag::DiagId::plan_no_problem, {});
+  } else {
+    std::string names;
+    for (const model::Problem& p : m.problems) names += (names.empty() ? "" : ", ") + p.name;
+    d.diags.report(diag::DiagId::plan_which_problem, {}, m.problems.size(), names);
+  }
+  if (!problem) {
+    d.flush_diagnostics();
+    return static_cast<int>(Exit::usage);
+  }
+  planner::Domain domain(m);
+  planner::World world = planner::make_world(domain, *problem);
+  planner::PlannerLimits limits;
+  limits.max_nodes = d.options.max_search_nodes != 0 ? d.options.max_search_nodes : 20'000;
+  limits.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(d.options.timeout_seconds * 1000));
+  planner::PlanResult r = planner::make_plan(domain, world, limits);
+  if (r.status != planner::PlanResult::Status::found) {
+    if (r.status == planner::PlanResult::Status::limit) {
+      auto b = d.diags.report(diag::DiagId::plan_limit, problem->where, problem->name, r.limit, r.open);
+      if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, {}, r.failure);
+    } else {
+      d.diags.report(diag::DiagId::plan_none, problem->where, problem->name, r.failure);
+    }
+    d.flush_diagnostics();
+    if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(domain, r, *problem)).c_str(), stderr);
+    return static_cast<int>(r.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
+  }
+  std::string out = plan_text(domain, r, *problem);
+  if (d.options.verbose) {
+    out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
+                       r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders);
+  }
+  bool written = d.emit(out);
+  d.flush_diagnostics();
+  return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
+}
+
+}  // namespace
+
+void add_plan_commands(CLI::App& app, Driver& driver, int& exit_code) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* pl = app.add_subcommand("plan", "the agent-independent plan of a problem");
+  pl->add_option("FILE", args->files, ".aip files")->required();
+  pl->add_option("--problem", args->problem, "the problem to plan (needed when the files define several)");
+  pl->add_option("--format", args->format, "text")->check(CLI::IsMember({"text"}));
+  pl->callback([&driver, &exit_code, args] { exit_code = plan(driver, *args); });
+}
+
+}  // namespace aip::cli
