@@ -74,6 +74,19 @@ nlohmann::json names_json(const std::vector<const Characteristic*>& cs) {
   return a;
 }
 
+nlohmann::json primitives_json(const std::vector<const Primitive*>& ps) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Primitive* p : ps) a.push_back(p->name);
+  return a;
+}
+
+nlohmann::json emit_json(const Emit& e) {
+  return {{"target", e.target},
+          {"primitive", e.primitive ? nlohmann::json(e.primitive->name) : nlohmann::json()},
+          {"params", e.params},
+          {"lines", e.lines}};
+}
+
 nlohmann::json network_json(const temporal::Network& net) {
   nlohmann::json a = nlohmann::json::array();
   for (temporal::NodeId i = 0; i < net.size(); ++i)
@@ -109,7 +122,7 @@ std::string dump_text(const Model& m) {
       for (const Primitive* p : c.can) out += " " + p->name;
       out += "\n";
     }
-    for (const Emit& e : c.emits) out += "  emit " + e.target + " " + (e.primitive ? e.primitive->name : "?") + " (" + std::to_string(e.lines.size()) + " lines)\n";
+    for (const Emit& e : c.emits) out += "  emit " + e.target + " " + (e.primitive ? e.primitive->name : "?") + " (" + std::to_string(e.lines.size()) + (e.lines.size() == 1 ? " line)\n" : " lines)\n");
   }
   for (const Instance& i : m.instances) {
     out += std::string(i.is_agent ? "agent " : "object ") + i.name + " : " + chain(i.characteristics);
@@ -162,20 +175,24 @@ std::string dump_json(const Model& m) {
     nlohmann::json cons = nlohmann::json::array();
     for (const Constraint& k : c.constraints)
       if (k.primitive) cons.push_back({{"primitive", k.primitive->name}, {"params", k.params}, {"conditions", json_of(k.conditions)}});
+    nlohmann::json emits = nlohmann::json::array();
+    for (const Emit& e : c.emits) emits.push_back(emit_json(e));
     std::vector<const Characteristic*> bases(c.bases.begin(), c.bases.end());
     j["characteristics"].push_back({{"name", c.name}, {"bases", names_json(bases)},
                                     {"linearization", names_json(c.linearization)}, {"properties", props},
-                                    {"constraints", cons}});
+                                    {"constraints", cons}, {"can", primitives_json(c.can)}, {"emits", emits}});
   }
   j["instances"] = nlohmann::json::array();
   for (const Instance& i : m.instances) {
     nlohmann::json values = nlohmann::json::object();
     for (const Property* p : i.properties) values[p->name] = to_string(i.values.at(p->name));
-    nlohmann::json can = nlohmann::json::array();
-    for (const Primitive* p : i.can) can.push_back(p->name);
+    nlohmann::json emits = nlohmann::json::array();
+    for (const Emit* e : i.emits) emits.push_back(emit_json(*e));
     j["instances"].push_back({{"name", i.name}, {"kind", i.is_agent ? "agent" : "object"},
+                              {"problem", i.problem.empty() ? nlohmann::json() : nlohmann::json(i.problem)},
                               {"characteristics", names_json(i.characteristics)},
-                              {"linearization", names_json(i.linearization)}, {"values", values}, {"can", can}});
+                              {"linearization", names_json(i.linearization)}, {"values", values},
+                              {"can", primitives_json(i.can)}, {"emits", emits}});
   }
   j["tasks"] = nlohmann::json::array();
   for (const Task& t : m.tasks) {
