@@ -1,6 +1,7 @@
 // The semantic analyser's internal state, shared by its phases (one .cpp per phase).
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <set>
 #include <string>
@@ -16,6 +17,12 @@
 namespace aip::model::detail {
 
 namespace ast = grammar::ast;
+
+/// `noun` with its indefinite article: "an object", "a task".
+[[nodiscard]] std::string with_article(const std::string& noun);
+
+/// `n` and the noun, singular or plural: "1 argument", "2 arguments".
+[[nodiscard]] std::string count_of(std::size_t n, const std::string& noun);
 
 /// How names in conditions are read in one scope.
 struct ScopeContext {
@@ -33,8 +40,9 @@ struct Typed {
 
 class Analyzer {
  public:
-  Analyzer(Model& model, diag::DiagnosticEngine& diags, const SemaOptions& options)
-      : model_(model), diags_(diags), options_(options) {}
+  Analyzer(Model& model, const diag::SourceManager& sources, diag::DiagnosticEngine& diags,
+           const SemaOptions& options)
+      : model_(model), sources_(sources), diags_(diags), options_(options) {}
 
   void run(std::vector<LoadedFile>& files);
 
@@ -43,15 +51,22 @@ class Analyzer {
   void declare(const LoadedFile& file);
   bool claim(const std::string& name, SourceRange where, const char* kind);
   void analyse_primitive(Primitive& p, const ast::Primitive& a);
-  void analyse_instance(Instance& inst, const ast::Instance& a);
+  void analyse_instance_shape(Instance& inst, const ast::Instance& a);
+  void analyse_instance_properties(Instance& inst);
+  void analyse_instance_members(Instance& inst, const ast::Instance& a);
+  void check_parts_and_parents();
   void analyse_problem(Problem& p, const ast::Problem& a);
   std::string kind_of(const std::string& name) const;
 
   // --- inheritance.cpp: characteristics ----------------------------------------------------------------
   void analyse_bases(Characteristic& c, const ast::Characteristic& a);
-  const std::vector<const Characteristic*>& linearize(Characteristic& c);
+  void linearize(Characteristic& c);
+  bool linearize_one(Characteristic& c);
   std::optional<std::vector<const Characteristic*>> c3(const std::vector<const Characteristic*>& bases,
                                                        std::string& failure) const;
+  void report_property_conflicts(const std::string& name, SourceRange where,
+                                 const std::vector<const Characteristic*>& bases,
+                                 const std::deque<Property>& own, const std::vector<const Property*>& visible);
   void analyse_properties(Characteristic& c, const ast::Characteristic& a);
   void resolve_properties(Characteristic& c);
   void analyse_members(Characteristic& c, const ast::Characteristic& a);
@@ -63,27 +78,37 @@ class Analyzer {
   std::optional<Value> convert_scalar(const ast::Scalar& v, const Type& type);
   Typed type_operand(const ast::Operand& v, ScopeContext& ctx);
   Typed type_root(const ast::PathRoot& root, ScopeContext& ctx);
+  bool refers_within(const Typed& operand, const Type& expected) const;
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);
   void analyse_block(const ast::Block& b, Conditions& into, ScopeContext& ctx);
   Type property_type(const Type& of, const std::string& attr, SourceRange at, const std::string& shown);
-  void note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at);
+  /// Records what a variable is known to be; false (after reporting) if it was known otherwise.
+  bool note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at);
   Constraint analyse_constraint(const Characteristic& owner, const ast::Constraint& a);
   Emit analyse_emit(const ast::Emit& a);
   std::vector<const Primitive*> analyse_can(const ast::Can& a);
 
   // --- tasks.cpp -----------------------------------------------------------------------------------------
+  void analyse_task_params(Task& t, const ast::Task& a);
   void analyse_task(Task& t, const ast::Task& a);
   std::optional<Subtask> analyse_call(const ast::Call& call, const std::string& label, ScopeContext& ctx);
   void analyse_links(Task& t, const std::vector<const ast::Link*>& links, SourceRange name_at);
   void check_recursion();
 
   // --- helpers ---------------------------------------------------------------------------------------------
-  SourceRange range(const ast::Located& n) const { return {file_, n.begin, n.end}; }
+  /// The text a node covers, without the blanks and comments the parser skipped after it.
+  SourceRange range(const ast::Located& n) const;
+  /// A note at a declaration, left out where the declaration is built in and has no text.
+  template <typename... Args>
+  void note_at(diag::DiagnosticEngine::Builder& b, diag::DiagId id, SourceRange where, Args&&... args) const {
+    if (where.valid()) b.note(id, where, std::forward<Args>(args)...);
+  }
   std::vector<std::string> names_of_kind(const std::string& kind) const;
   std::vector<std::string> all_property_names() const;
   std::vector<Param> analyse_params(const std::vector<ast::Param>& params, Scope* scope);
 
   Model& model_;
+  const diag::SourceManager& sources_;
   diag::DiagnosticEngine& diags_;
   const SemaOptions& options_;
   diag::FileId file_ = 0;  ///< the file whose AST is being analysed
@@ -108,7 +133,6 @@ class Analyzer {
   std::vector<std::pair<const ast::Constraint*, diag::FileId>> top_constraints_;
 
   std::unordered_map<const Characteristic*, int> linearize_state_;  ///< 1: in progress, 2: done
-  std::vector<const Characteristic*> linearize_stack_;
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
 };
 

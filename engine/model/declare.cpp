@@ -6,6 +6,15 @@
 
 namespace aip::model::detail {
 
+std::string with_article(const std::string& noun) {
+  bool vowel = !noun.empty() && std::string_view("aeiou").find(noun[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
+
+std::string count_of(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 void Analyzer::run(std::vector<LoadedFile>& files) {
   // The implicit root of every characteristic: what every object has.
   model_.characteristics.push_back({});
@@ -31,6 +40,7 @@ void Analyzer::run(std::vector<LoadedFile>& files) {
       fn(*p.entity, *p.ast);
     }
   };
+  // Each phase needs only what the phases before it resolved, whatever the order of declarations.
   each(primitives_, [this](Primitive& p, const ast::Primitive& a) { analyse_primitive(p, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic& a) { analyse_bases(c, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic&) { linearize(c); });
@@ -38,7 +48,14 @@ void Analyzer::run(std::vector<LoadedFile>& files) {
   std::stable_sort(characteristics_.begin(), characteristics_.end(), [](const auto& x, const auto& y) {
     return x.entity->linearization.size() < y.entity->linearization.size();
   });
+  // Instances are linearised before any value is converted: a reference restricted to a
+  // characteristic (`mount : rack = rack-1`) is checked against what the object has.
+  each(instances_, [this](Instance& i, const ast::Instance& a) { analyse_instance_shape(i, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic& a) { analyse_properties(c, a); });
+  // Constraints may name objects (`rack-1.power-status`): their properties must be known first.
+  each(instances_, [this](Instance& i, const ast::Instance&) { analyse_instance_properties(i); });
+  // A call sees the parameter types of every task, also of one declared further down.
+  each(tasks_, [this](Task& t, const ast::Task& a) { analyse_task_params(t, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic& a) { analyse_members(c, a); });
   for (auto [c, f] : top_constraints_) {
     file_ = f;
@@ -56,17 +73,44 @@ void Analyzer::run(std::vector<LoadedFile>& files) {
     auto& mutable_owner = const_cast<Characteristic&>(*owner);  // the model is being built
     mutable_owner.constraints.push_back(analyse_constraint(*owner, *c));
   }
-  each(instances_, [this](Instance& i, const ast::Instance& a) { analyse_instance(i, a); });
+  each(instances_, [this](Instance& i, const ast::Instance& a) { analyse_instance_members(i, a); });
+  check_parts_and_parents();
   each(tasks_, [this](Task& t, const ast::Task& a) { analyse_task(t, a); });
   check_recursion();
   each(problems_, [this](Problem& p, const ast::Problem& a) { analyse_problem(p, a); });
 }
 
+SourceRange Analyzer::range(const ast::Located& n) const {
+  SourceRange r{file_, n.begin, n.end};
+  if (file_ >= sources_.size()) return r;
+  const std::string& text = sources_.file(file_).text();
+  // The parser leaves a node's end after the blanks (and comments) it skipped looking for more.
+  auto blank = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; };
+  while (true) {
+    while (r.end > r.begin && r.end <= text.size() && blank(text[r.end - 1])) --r.end;
+    std::uint32_t line = r.end;
+    while (line > r.begin && text[line - 1] != '\n') --line;
+    // A '#' outside a string on the last line starts a comment.
+    std::optional<std::uint32_t> hash;
+    bool in_string = false;
+    for (std::uint32_t i = line; i < r.end; ++i) {
+      if (in_string && text[i] == '\\') ++i;
+      else if (text[i] == '"') in_string = !in_string;
+      else if (!in_string && text[i] == '#') {
+        hash = i;
+        break;
+      }
+    }
+    if (!hash) return r;
+    r.end = *hash;
+  }
+}
+
 bool Analyzer::claim(const std::string& name, SourceRange where, const char* kind) {
   auto [it, fresh] = names_.try_emplace(name, Declared{kind, where});
   if (!fresh) {
-    diags_.report(diag::DiagId::sema_redefinition, where, name)
-        .note(diag::DiagId::note_previous_definition, it->second.where, name);
+    auto b = diags_.report(diag::DiagId::sema_redefinition, where, name);
+    note_at(b, diag::DiagId::note_previous_definition, it->second.where, name);  // none for `entity`
   }
   return fresh;
 }
@@ -172,13 +216,13 @@ void Analyzer::analyse_primitive(Primitive& p, const ast::Primitive& a) {
   }
 }
 
-void Analyzer::analyse_instance(Instance& inst, const ast::Instance& a) {
+void Analyzer::analyse_instance_shape(Instance& inst, const ast::Instance& a) {
   for (const ast::Identifier& id : a.characteristics) {
     const Characteristic* c = model_.characteristic(id.name);
     if (!c) {
       std::string kind = kind_of(id.name);
       if (!kind.empty()) {
-        diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, "a" + std::string(kind[0] == 'o' || kind[0] == 'a' ? "n " : " ") + kind);
+        diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, with_article(kind));
       } else if (auto s = support::closest(id.name, names_of_kind("characteristic"))) {
         diags_.report(diag::DiagId::sema_unknown_characteristic_suggest, range(id), id.name, *s);
       } else {
@@ -195,11 +239,19 @@ void Analyzer::analyse_instance(Instance& inst, const ast::Instance& a) {
   std::string failure;
   if (auto lin = c3(inst.characteristics, failure)) inst.linearization = *lin;
   else diags_.report(diag::DiagId::sema_inheritance_order, range(a.name), inst.name, failure);
-  if (inst.characteristics.empty()) inst.linearization = {entity_};
-  inst.properties = visible_properties(inst.linearization);
+  if (inst.linearization.empty()) inst.linearization = {entity_};
+}
 
+void Analyzer::analyse_instance_properties(Instance& inst) {
+  inst.properties = visible_properties(inst.linearization);
+  // An instance of several characteristics joins them as a characteristic would: the same conflicts.
+  report_property_conflicts(inst.name, inst.where, inst.characteristics, {}, inst.properties);
   // Values: defaults first (from the most derived declaration), then what the instance gives.
   for (const Property* p : inst.properties) inst.values[p->name] = p->default_value.value_or(Value{});
+}
+
+void Analyzer::analyse_instance_members(Instance& inst, const ast::Instance& a) {
+  // What the characteristics can do first (their members are analysed by now), then its own.
   for (const Characteristic* c : inst.linearization) {
     for (const Primitive* prim : c->can)
       if (std::find(inst.can.begin(), inst.can.end(), prim) == inst.can.end()) inst.can.push_back(prim);
@@ -237,6 +289,25 @@ void Analyzer::analyse_instance(Instance& inst, const ast::Instance& a) {
   for (const Emit& e : inst.own_emits) inst.emits.push_back(&e);
   for (const Characteristic* c : inst.linearization)
     for (const Emit& e : c->emits) inst.emits.push_back(&e);
+}
+
+void Analyzer::check_parts_and_parents() {
+  // Only contradictions are reported: a part that does not name its parent, or a parent that does
+  // not list its parts, is merely less described (the docs' rack-1 and slot-3).
+  for (const Instance& whole : model_.instances) {
+    auto parts = whole.values.find("parts");
+    if (parts == whole.values.end() || parts->second.kind != Value::Kind::set) continue;
+    for (const Value& item : parts->second.items) {
+      if (item.kind != Value::Kind::object || !item.object || item.object == &whole) continue;
+      auto parent = item.object->values.find("parent");
+      if (parent == item.object->values.end() || parent->second.kind != Value::Kind::object) continue;
+      if (parent->second.object == &whole) continue;
+      const Instance* other = parent->second.object;
+      auto b = diags_.report(diag::DiagId::sema_parts_parent_mismatch, item.where, whole.name, item.object->name,
+                             item.object->name, "'" + other->name + "'");
+      note_at(b, diag::DiagId::note_parent_given_here, parent->second.where, item.object->name);
+    }
+  }
 }
 
 void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {

@@ -1,5 +1,6 @@
 // Characteristics: bases, C3 linearisation, properties and their inheritance, members.
 #include <algorithm>
+#include <unordered_map>
 
 #include "aip/model/analyzer.hpp"
 #include "aip/support/suggest.hpp"
@@ -25,7 +26,7 @@ void Analyzer::analyse_bases(Characteristic& c, const ast::Characteristic& a) {
     const Characteristic* b = model_.characteristic(id.name);
     if (!b) {
       std::string kind = kind_of(id.name);
-      if (!kind.empty()) diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, "a " + kind);
+      if (!kind.empty()) diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, with_article(kind));
       else if (auto s = support::closest(id.name, names_of_kind("characteristic")))
         diags_.report(diag::DiagId::sema_unknown_characteristic_suggest, range(id), id.name, *s);
       else diags_.report(diag::DiagId::sema_unknown_characteristic, range(id), id.name);
@@ -42,71 +43,99 @@ void Analyzer::analyse_bases(Characteristic& c, const ast::Characteristic& a) {
 
 std::optional<std::vector<const Characteristic*>> Analyzer::c3(const std::vector<const Characteristic*>& bases,
                                                                std::string& failure) const {
-  // merge(L[B1], …, L[Bn], [B1, …, Bn]): take the first head that is in no list's tail.
-  std::vector<std::vector<const Characteristic*>> lists;
-  for (const Characteristic* b : bases) lists.push_back(b->linearization.empty() ? std::vector{b} : b->linearization);
-  lists.push_back(bases);
+  // merge(L[B1], …, L[Bn], [B1, …, Bn]): take the first head that is in no list's tail. Each list
+  // is read through a cursor and each characteristic keeps the number of tails it is in, so a
+  // merge costs its total length times the number of lists, not that length squared.
+  if (bases.size() == 1 && !bases[0]->linearization.empty()) return bases[0]->linearization;  // merge(L, [B]) = L
+  std::vector<const std::vector<const Characteristic*>*> lists;
+  std::vector<std::vector<const Characteristic*>> singletons;  // bases not linearised (a cut cycle)
+  singletons.reserve(bases.size());
+  for (const Characteristic* b : bases) {
+    if (b->linearization.empty()) lists.push_back(&singletons.emplace_back(1, b));
+    else lists.push_back(&b->linearization);
+  }
+  lists.push_back(&bases);
+  std::vector<std::size_t> cursor(lists.size(), 0);
+  std::unordered_map<const Characteristic*, std::size_t> in_tails;
+  for (const auto* l : lists)
+    for (std::size_t i = 1; i < l->size(); ++i) ++in_tails[(*l)[i]];
   std::vector<const Characteristic*> out;
   while (true) {
-    std::erase_if(lists, [](const auto& l) { return l.empty(); });
-    if (lists.empty()) return out;
     const Characteristic* pick = nullptr;
-    for (const auto& l : lists) {
-      const Characteristic* head = l.front();
-      bool in_tail = std::any_of(lists.begin(), lists.end(), [&](const auto& m) {
-        return std::find(m.begin() + 1, m.end(), head) != m.end();
-      });
-      if (!in_tail) {
-        pick = head;
-        break;
-      }
+    bool any = false;
+    for (std::size_t k = 0; k < lists.size() && !pick; ++k) {
+      if (cursor[k] >= lists[k]->size()) continue;
+      any = true;
+      const Characteristic* head = (*lists[k])[cursor[k]];
+      if (in_tails[head] == 0) pick = head;
     }
+    if (!any) return out;
     if (!pick) {
       std::vector<const Characteristic*> heads;
-      for (const auto& l : lists) heads.push_back(l.front());
+      for (std::size_t k = 0; k < lists.size(); ++k)
+        if (cursor[k] < lists[k]->size()) heads.push_back((*lists[k])[cursor[k]]);
       failure = "no order puts each of " + names(heads, ", ") + " before its bases and keeps the listed order";
       return std::nullopt;
     }
     out.push_back(pick);
-    for (auto& l : lists)
-      if (l.front() == pick) l.erase(l.begin());
+    for (std::size_t k = 0; k < lists.size(); ++k) {
+      if (cursor[k] >= lists[k]->size() || (*lists[k])[cursor[k]] != pick) continue;
+      ++cursor[k];
+      if (cursor[k] < lists[k]->size()) --in_tails[(*lists[k])[cursor[k]]];  // now a head, no longer a tail
+    }
   }
 }
 
-const std::vector<const Characteristic*>& Analyzer::linearize(Characteristic& c) {
-  int& state = linearize_state_[&c];
-  if (state == 2 || &c == entity_) return c.linearization;
-  if (state == 1) {  // a cycle: report it once, at the characteristic where it closes
-    auto from = std::find(linearize_stack_.begin(), linearize_stack_.end(), &c);
-    std::vector<const Characteristic*> cycle(from, linearize_stack_.end());
-    cycle.push_back(&c);
-    diags_.report(diag::DiagId::sema_inheritance_cycle, c.where, c.name, names(cycle, " -> "));
-    return c.linearization;
-  }
-  state = 1;
-  linearize_stack_.push_back(&c);
-  bool cyclic = false;
-  for (const Characteristic* b : c.bases) {
-    linearize(const_cast<Characteristic&>(*b));
-    if (linearize_state_[b] != 2 && b != entity_) cyclic = true;
-  }
-  linearize_stack_.pop_back();
-  if (cyclic) {  // leave it with itself only; the cycle was reported
-    c.bases.clear();
-    c.linearization = {&c, entity_};
+void Analyzer::linearize(Characteristic& root) {
+  // Depth first over the bases with an explicit stack: an inheritance chain may be as long as
+  // the input allows, and the call stack must not grow with it.
+  struct Frame {
+    Characteristic* c;
+    std::size_t next = 0;
+    bool cyclic = false;
+  };
+  if (&root == entity_ || linearize_state_[&root] == 2) return;
+  std::vector<Frame> stack;
+  linearize_state_[&root] = 1;
+  stack.push_back({&root});
+  while (!stack.empty()) {
+    Frame& f = stack.back();
+    if (f.next < f.c->bases.size()) {
+      auto* b = const_cast<Characteristic*>(f.c->bases[f.next++]);  // the model is being built
+      if (b == entity_) continue;
+      int& state = linearize_state_[b];
+      if (state == 0) {
+        state = 1;
+        stack.push_back({b});
+      } else if (state == 1) {  // a cycle: report it once, at the characteristic where it closes
+        auto from = std::find_if(stack.begin(), stack.end(), [&](const Frame& g) { return g.c == b; });
+        std::vector<const Characteristic*> cycle;
+        for (auto it = from; it != stack.end(); ++it) cycle.push_back(it->c);
+        cycle.push_back(b);
+        diags_.report(diag::DiagId::sema_inheritance_cycle, b->where, b->name, names(cycle, " -> "));
+        f.cyclic = true;
+      }
+      continue;
+    }
+    Characteristic& c = *f.c;
+    bool cyclic = f.cyclic;
+    stack.pop_back();
     linearize_state_[&c] = 2;
-    return c.linearization;
+    if (cyclic) {  // leave it with itself only; the cycle was reported
+      c.bases.clear();
+      c.linearization = {&c, entity_};
+      continue;
+    }
+    std::string failure;
+    if (auto rest = c3(c.bases, failure)) {
+      c.linearization.reserve(rest->size() + 1);
+      c.linearization = {&c};
+      c.linearization.insert(c.linearization.end(), rest->begin(), rest->end());
+    } else {
+      diags_.report(diag::DiagId::sema_inheritance_order, c.where, c.name, failure);
+      c.linearization = {&c, entity_};
+    }
   }
-  std::string failure;
-  if (auto rest = c3(c.bases, failure)) {
-    c.linearization = {&c};
-    c.linearization.insert(c.linearization.end(), rest->begin(), rest->end());
-  } else {
-    diags_.report(diag::DiagId::sema_inheritance_order, c.where, c.name, failure);
-    c.linearization = {&c, entity_};
-  }
-  linearize_state_[&c] = 2;
-  return c.linearization;
 }
 
 void Analyzer::analyse_properties(Characteristic& c, const ast::Characteristic& a) {
@@ -162,24 +191,31 @@ std::vector<const Property*> Analyzer::visible_properties(const std::vector<cons
 
 void Analyzer::resolve_properties(Characteristic& c) {
   c.properties = visible_properties(c.linearization);
+  report_property_conflicts(c.name, c.where, c.bases, c.own_properties, c.properties);
+}
+
+void Analyzer::report_property_conflicts(const std::string& name, SourceRange where,
+                                         const std::vector<const Characteristic*>& bases,
+                                         const std::deque<Property>& own_properties,
+                                         const std::vector<const Property*>& visible) {
   // Conflicts arise where bases meet: two bases that see the same name with different types.
-  for (const Property* p : c.properties) {
+  for (const Property* p : visible) {
     const Property* own = nullptr;
-    for (const Property& q : c.own_properties)
+    for (const Property& q : own_properties)
       if (q.name == p->name) own = &q;
     const Property* first = nullptr;
-    for (const Characteristic* b : c.bases) {
+    for (const Characteristic* b : bases) {
       const Property* inherited = b->find_property(p->name);
       if (!inherited) continue;
       if (own && !same_type(own->type, inherited->type)) {
-        diags_.report(diag::DiagId::sema_property_retyped, own->where, own->name, to_string(own->type),
-                      inherited->declared_in->name, to_string(inherited->type))
-            .note(diag::DiagId::note_declared_in, inherited->where, inherited->declared_in->name);
+        auto d = diags_.report(diag::DiagId::sema_property_retyped, own->where, own->name, to_string(own->type),
+                               inherited->declared_in->name, to_string(inherited->type));
+        note_at(d, diag::DiagId::note_declared_in, inherited->where, inherited->declared_in->name);
       } else if (!own && first && !same_type(first->type, inherited->type)) {
-        diags_.report(diag::DiagId::sema_property_conflict, c.where, c.name, p->name, to_string(first->type),
-                      first->declared_in->name, to_string(inherited->type), inherited->declared_in->name)
-            .note(diag::DiagId::note_declared_in, first->where, first->declared_in->name)
-            .note(diag::DiagId::note_declared_in, inherited->where, inherited->declared_in->name);
+        auto d = diags_.report(diag::DiagId::sema_property_conflict, where, name, p->name, to_string(first->type),
+                               first->declared_in->name, to_string(inherited->type), inherited->declared_in->name);
+        note_at(d, diag::DiagId::note_declared_in, first->where, first->declared_in->name);
+        note_at(d, diag::DiagId::note_declared_in, inherited->where, inherited->declared_in->name);
       }
       if (!first) first = inherited;
     }

@@ -46,7 +46,8 @@ void ModuleLoader::load_root(const std::string& path) {
   std::string c = canonical(path);
   if (loaded_.count(c)) return;
   if (loaded_.size() >= options_.max_files) {
-    diags_.report(diag::DiagId::sema_too_many_files, {}, options_.max_files);
+    if (!too_many_) diags_.report(diag::DiagId::sema_too_many_files, {}, options_.max_files);
+    too_many_ = true;
     return;
   }
   auto id = support::load_file(sources_, diags_, path, options_.max_input_bytes);
@@ -66,7 +67,7 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
   std::vector<std::pair<std::string, diag::SourceRange>> seen;
   for (const grammar::ast::Decl& d : ast.decls) {
     const auto* imp = boost::get<grammar::ast::Import>(&d);
-    if (!imp) continue;
+    if (!imp || too_many_) continue;
     diag::SourceRange at{id, imp->path.begin, imp->path.end};
     auto dup = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == imp->path.value; });
     if (dup != seen.end()) {
@@ -77,10 +78,13 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
     seen.emplace_back(imp->path.value, at);
     std::optional<std::string> found = resolve(imp->path.value, dir);
     if (!found) {
+      // The module as written; where it was looked for is a note, since the installed library's
+      // folder depends on the machine.
       std::string searched = dir.empty() ? "." : dir;
       for (const std::string& d2 : options_.include_dirs) searched += ", " + d2;
       if (!options_.installed_root.empty()) searched += ", " + options_.installed_root;
-      diags_.report(diag::DiagId::sema_import_not_found, at, imp->path.value, searched);
+      diags_.report(diag::DiagId::sema_import_not_found, at, imp->path.value)
+          .note(diag::DiagId::note_searched, at, searched);
       continue;
     }
     std::string c = canonical(*found);
@@ -92,8 +96,9 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
       continue;
     }
     if (loaded_.count(c)) continue;
-    if (loaded_.size() >= options_.max_files) {
-      diags_.report(diag::DiagId::sema_too_many_files, at, options_.max_files);
+    if (loaded_.size() >= options_.max_files) {  // once: a hostile fan of imports stops here
+      if (!too_many_) diags_.report(diag::DiagId::sema_too_many_files, at, options_.max_files);
+      too_many_ = true;
       continue;
     }
     auto fid = support::load_file(sources_, diags_, *found, options_.max_input_bytes);

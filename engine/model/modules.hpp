@@ -41,6 +41,7 @@ class ModuleLoader {
   std::vector<LoadedFile> files_;
   std::set<std::string> loaded_;
   std::vector<std::string> stack_;  ///< files being loaded, for cycle detection
+  bool too_many_ = false;           ///< the file limit was reached: no further imports are followed
 };
 
 }  // namespace aip::model

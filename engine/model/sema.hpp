@@ -14,7 +14,7 @@ struct SemaOptions {
   std::vector<std::string> include_dirs;  ///< -I DIR, searched after the importing file's folder
   std::string installed_root;             ///< folder holding the installed stdlib/ (searched last)
   bool verbose = false;                   ///< also report links that closure narrows, as notes
-  std::size_t max_files = 10'000;         ///< imports beyond this many files are refused
+  std::size_t max_files = 1'000;          ///< an import graph loads at most this many files
   std::size_t max_input_bytes = 64U << 20U;
   temporal::SearchLimits temporal_limits{1'000'000, {}};
 };

@@ -1,6 +1,6 @@
 // Higher-level tasks: subtask calls, and the temporal network of their links, closed on definition.
 #include <algorithm>
-#include <functional>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -44,7 +44,8 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
     return std::nullopt;
   }
   if (params->size() != call.args.size()) {
-    diags_.report(diag::DiagId::sema_arity, range(call.name), call.name.name, params->size(), call.args.size())
+    diags_.report(diag::DiagId::sema_arity, range(call.name), call.name.name, count_of(params->size(), "argument"),
+                  call.args.size())
         .note(diag::DiagId::note_declared_here, declared, call.name.name);
     return std::nullopt;
   }
@@ -61,13 +62,25 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
       }
       if (auto t = resolve_type(*arg.type)) note_variable(ctx, var->name, *t, range(*var));
     }
+    // A name where an object is expected is an unknown object, as in conditions, not a symbol.
+    const auto* name = boost::get<ast::Identifier>(&arg.value);
+    if (name && param.type.kind == Type::Kind::object && !model_.instance(name->name)) {
+      if (auto sug = support::closest(name->name, names_of_kind("instance")))
+        diags_.report(diag::DiagId::sema_unknown_name_suggest, range(*name), name->name, *sug);
+      else diags_.report(diag::DiagId::sema_unknown_name, range(*name), name->name);
+      ok = false;
+      continue;
+    }
     Typed typed = type_operand(arg.value, ctx);
     if (!typed.ok) {
       ok = false;
       continue;
     }
     if (typed.path.root.kind == Term::Kind::variable && typed.path.attrs.empty()) {
-      note_variable(ctx, typed.path.root.variable, param.type, typed.path.where);
+      if (!note_variable(ctx, typed.path.root.variable, param.type, typed.path.where)) {
+        ok = false;  // reported: the variable is known to be something else
+        continue;
+      }
       typed.type = ctx.scope->at(typed.path.root.variable).type;
     }
     if (typed.path.root.kind == Term::Kind::object && typed.path.attrs.empty() && param.type.restriction &&
@@ -79,7 +92,8 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
       continue;
     }
     if (!accepts(param.type, typed.type)) {
-      diags_.report(diag::DiagId::sema_type_mismatch, typed.path.where, to_string(param.type), to_string(typed.type));
+      diags_.report(diag::DiagId::sema_type_mismatch, typed.path.where, with_article(to_string(param.type)),
+                    with_article(to_string(typed.type)));
       ok = false;
       continue;
     }
@@ -89,8 +103,9 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
   return s;
 }
 
+void Analyzer::analyse_task_params(Task& t, const ast::Task& a) { t.params = analyse_params(a.params, &t.scope); }
+
 void Analyzer::analyse_task(Task& t, const ast::Task& a) {
-  t.params = analyse_params(a.params, &t.scope);
   ScopeContext ctx{&t.scope, nullptr, false};
   std::vector<const ast::Link*> links;
   std::map<std::string, SourceRange> labels;
@@ -178,27 +193,41 @@ void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links
 }
 
 void Analyzer::check_recursion() {
-  // Depth-first over the call graph; a back edge is a task that (eventually) calls itself.
-  std::map<const Task*, int> state;  // 1: on the stack, 2: done
-  std::vector<const Task*> stack;
-  std::function<void(const Task*)> visit = [&](const Task* t) {
-    state[t] = 1;
-    stack.push_back(t);
-    for (const Subtask& s : t->subtasks) {
+  // Depth first over the call graph with an explicit stack (a chain of calls may be as long as
+  // the input); a back edge is a task that (eventually) calls itself.
+  std::unordered_map<const Task*, int> state;  // 1: on the stack, 2: done
+  std::unordered_map<const Task*, std::size_t> on_stack_at;
+  struct Frame {
+    const Task* task;
+    std::size_t next = 0;
+  };
+  std::vector<Frame> stack;
+  for (const Task& root : model_.tasks) {
+    if (state[&root] != 0) continue;
+    state[&root] = 1;
+    on_stack_at[&root] = 0;
+    stack.push_back({&root});
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.next == f.task->subtasks.size()) {
+        state[f.task] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const Subtask& s = f.task->subtasks[f.next++];
       if (!s.task) continue;
-      if (state[s.task] == 1) {
+      int& callee = state[s.task];
+      if (callee == 1) {
         std::string chain;
-        for (auto it = std::find(stack.begin(), stack.end(), s.task); it != stack.end(); ++it) chain += (*it)->name + " -> ";
+        for (std::size_t i = on_stack_at[s.task]; i < stack.size(); ++i) chain += stack[i].task->name + " -> ";
         diags_.report(diag::DiagId::sema_task_recursion, s.where, s.task->name, chain + s.task->name);
-      } else if (state[s.task] == 0) {
-        visit(s.task);
+      } else if (callee == 0) {
+        callee = 1;
+        on_stack_at[s.task] = stack.size();
+        stack.push_back({s.task});
       }
     }
-    stack.pop_back();
-    state[t] = 2;
-  };
-  for (const Task& t : model_.tasks)
-    if (state[&t] == 0) visit(&t);
+  }
 }
 
 }  // namespace aip::model::detail

@@ -24,9 +24,7 @@ constexpr std::array<BuiltinType, 6> builtin_types = {{{"bool", Type::Kind::bool
 
 std::string describe(const Type& t) {
   if (t.kind == Type::Kind::unknown) return "a value";
-  std::string n = to_string(t);
-  bool vowel = !n.empty() && std::string_view("aeiou").find(n[0]) != std::string_view::npos;
-  return (vowel ? "an " : "a ") + n;
+  return with_article(to_string(t));
 }
 
 std::string describe(const ast::Operand& v) {
@@ -45,6 +43,16 @@ std::string describe(const ast::Operand& v) {
     std::string operator()(const ast::Identifier& i) const { return "'" + i.name + "'"; }
   };
   return v.apply_visitor(V{});
+}
+
+/// True if every value of `narrow` is a value of `wide`.
+bool narrows(const Type& narrow, const Type& wide) {
+  if (wide.kind == Type::Kind::unknown) return true;
+  if (narrow.kind != wide.kind || narrow.is_set != wide.is_set) return false;
+  if (narrow.kind == Type::Kind::quantity) return narrow.dimension == wide.dimension;
+  if (narrow.kind == Type::Kind::object && wide.restriction)
+    return narrow.restriction && narrow.restriction->derives_from(wide.restriction);
+  return true;
 }
 
 bool numeric(const Type& t) { return t.kind == Type::Kind::number || t.kind == Type::Kind::quantity; }
@@ -194,6 +202,11 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
           else a.diags_.report(diag::DiagId::sema_unknown_name, a.range(i), i.name);
           return std::nullopt;
         }
+        if (type.restriction && !inst->has(type.restriction)) {  // `mount : rack` holds racks only
+          a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(i), describe(type), "'" + i.name + "'")
+              .note(diag::DiagId::note_declared_here, inst->where, inst->name);
+          return std::nullopt;
+        }
         out.kind = Value::Kind::object;
         out.object = inst;
         return out;
@@ -230,15 +243,17 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
   return v.apply_visitor(V{*this, type, out, mm});
 }
 
-void Analyzer::note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at) {
-  if (!ctx.scope) return;
+bool Analyzer::note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at) {
+  if (!ctx.scope) return true;
   auto [it, fresh] = ctx.scope->try_emplace(name, Variable{name, type, at, -1});
-  if (fresh || type.kind == Type::Kind::unknown) return;
+  if (fresh || type.kind == Type::Kind::unknown) return true;
   if (it->second.type.kind == Type::Kind::unknown) {
     it->second.type = type;
   } else if (!compatible(it->second.type, type)) {
     diags_.report(diag::DiagId::sema_variable_retyped, at, name, describe(type), describe(it->second.type));
+    return false;
   }
+  return true;
 }
 
 Type Analyzer::property_type(const Type& of, const std::string& attr, SourceRange at, const std::string& shown) {
@@ -325,6 +340,13 @@ Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
   return t;
 }
 
+bool Analyzer::refers_within(const Typed& operand, const Type& expected) const {
+  if (operand.path.root.kind != Term::Kind::object || !operand.path.attrs.empty() || !operand.path.root.object)
+    return true;
+  if (expected.kind != Type::Kind::object || expected.is_set || !expected.restriction) return true;
+  return operand.path.root.object->has(expected.restriction);
+}
+
 Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
   if (const auto* p = boost::get<ast::Path>(&v)) {
     Typed t = type_root(p->root, ctx);
@@ -357,7 +379,11 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
     }
     return t;
   }
-  if (const auto* var = boost::get<ast::Variable>(&v)) return type_root(ast::PathRoot(*var), ctx);
+  if (const auto* var = boost::get<ast::Variable>(&v)) {  // a bare variable is a path of no attributes
+    Typed t = type_root(ast::PathRoot(*var), ctx);
+    t.path.where = t.path.root.where;
+    return t;
+  }
   if (const auto* id = boost::get<ast::Identifier>(&v)) {
     Typed t;
     t.path.where = range(*id);
@@ -417,6 +443,15 @@ std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, Sc
     rhs.path.root.value.text = rhs.path.root.object->name;
     rhs.type = {Type::Kind::symbol};
   }
+  // A named object where a restricted reference is expected must have the characteristic:
+  // `h.mount = part-1` with `mount : rack` can never hold if part-1 is no rack.
+  for (auto [value, other] : {std::pair{&rhs, &lhs}, std::pair{&lhs, &rhs}}) {
+    if (refers_within(*value, other->type)) continue;
+    diags_.report(diag::DiagId::sema_incomparable, range(c), describe(other->type),
+                  "'" + value->path.root.object->name + "', which is not " + describe(other->type))
+        .note(diag::DiagId::note_declared_here, value->path.root.object->where, value->path.root.object->name);
+    return std::nullopt;
+  }
   if (out.op == Op::eq || out.op == Op::ne) {
     bool nil_vs_object = (rhs.path.root.kind == Term::Kind::value && rhs.path.root.value.kind == Value::Kind::nil &&
                           (lhs.type.kind == Type::Kind::object || lhs.type.kind == Type::Kind::unknown));
@@ -472,18 +507,32 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
   std::vector<Param> given = analyse_params(a.params, &out.scope);
   bool implicit_patient = p->patient >= 0 && given.size() + 1 == p->params.size();
   if (!implicit_patient && given.size() != p->params.size()) {
-    diags_.report(diag::DiagId::sema_constraint_arity, range(a.primitive), p->name, p->params.size())
+    diags_.report(diag::DiagId::sema_constraint_arity, range(a.primitive), p->name, count_of(p->params.size(), "parameter"))
         .note(diag::DiagId::note_declared_here, p->where, p->name);
     return out;
   }
+  // The full form of an object characteristic's constraint names the patient; an agent's lists
+  // every parameter and the patient is only the thing acted on. The owner tells them apart: it is
+  // the patient's kind of thing exactly when it derives from the patient parameter's type.
+  const Characteristic* patient_type = p->patient >= 0 ? p->params[static_cast<std::size_t>(p->patient)].type.restriction : nullptr;
+  bool owner_is_patient = patient_type && owner.derives_from(patient_type);
   for (std::size_t i = 0, g = 0; i < p->params.size(); ++i) {
     if (implicit_patient && static_cast<int>(i) == p->patient) {
       out.params.push_back("self");
       continue;
     }
-    Variable& v = out.scope[given[g].var];
+    const Param& declared = given[g];
+    Variable& v = out.scope[declared.var];
     v.param = static_cast<int>(i);
-    if (v.type.kind == Type::Kind::unknown) v.type = p->params[i].type;
+    Type expected = p->params[i].type;
+    if (owner_is_patient && static_cast<int>(i) == p->patient) expected = Type::object_of(&owner);
+    if (v.type.kind != Type::Kind::unknown && !narrows(v.type, expected) && !narrows(expected, v.type)) {
+      diags_.report(diag::DiagId::sema_constraint_param_type, declared.where, declared.var, describe(v.type),
+                    p->name, describe(p->params[i].type))
+          .note(diag::DiagId::note_declared_here, p->where, p->name);
+    } else if (v.type.kind == Type::Kind::unknown || narrows(expected, v.type)) {
+      v.type = expected;  // the narrower of the two: what the primitive and the owner guarantee
+    }
     out.params.push_back(given[g++].var);
   }
   ScopeContext ctx{&out.scope, &owner, true};
@@ -503,8 +552,8 @@ Emit Analyzer::analyse_emit(const ast::Emit& a) {
       diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(a.primitive), a.primitive.name, *s);
     else diags_.report(diag::DiagId::sema_unknown_primitive, range(a.primitive), a.primitive.name);
   } else if (e.params.size() != e.primitive->params.size()) {
-    diags_.report(diag::DiagId::sema_arity, range(a.primitive), a.primitive.name, e.primitive->params.size(),
-                  e.params.size())
+    diags_.report(diag::DiagId::sema_arity, range(a.primitive), a.primitive.name,
+                  count_of(e.primitive->params.size(), "argument"), e.params.size())
         .note(diag::DiagId::note_declared_here, e.primitive->where, e.primitive->name);
   }
   return e;

@@ -34,6 +34,7 @@ struct Options {
   double timeout_seconds = 0;        ///< 0: none
   std::size_t max_input_bytes = 64U << 20U;
   std::size_t max_network_nodes = 4096;
+  std::size_t max_files = 1'000;  ///< files one import graph may load
   std::vector<std::string> include_dirs;  ///< -I DIR
   bool verbose = false;
 };

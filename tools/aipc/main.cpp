@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-input-bytes", o.max_input_bytes, "largest input file read (default 64 MiB)");
   app.add_option("--max-network-nodes", o.max_network_nodes, "largest temporal network read (default 4096 nodes)");
+  app.add_option("--max-files", o.max_files, "most .aip files one run loads, imports included (default 1000)")
+      ->check(CLI::PositiveNumber);
   app.add_option("-I,--include", o.include_dirs, "add DIR to the folders searched for imports (repeatable)")
       ->type_name("DIR")
       ->allow_extra_args(false);
