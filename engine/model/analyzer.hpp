@@ -133,6 +133,7 @@ class Analyzer {
   std::vector<std::pair<const ast::Constraint*, diag::FileId>> top_constraints_;
 
   std::unordered_map<const Characteristic*, int> linearize_state_;  ///< 1: in progress, 2: done
+  std::set<const Characteristic*> cut_;  ///< linearisations left at {c, entity} after an error
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
 };
 

@@ -84,10 +84,11 @@ SourceRange Analyzer::range(const ast::Located& n) const {
   SourceRange r{file_, n.begin, n.end};
   if (file_ >= sources_.size()) return r;
   const std::string& text = sources_.file(file_).text();
+  if (r.end > text.size() || r.begin > r.end) return r;
   // The parser leaves a node's end after the blanks (and comments) it skipped looking for more.
   auto blank = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r'; };
   while (true) {
-    while (r.end > r.begin && r.end <= text.size() && blank(text[r.end - 1])) --r.end;
+    while (r.end > r.begin && blank(text[r.end - 1])) --r.end;
     std::uint32_t line = r.end;
     while (line > r.begin && text[line - 1] != '\n') --line;
     // A '#' outside a string on the last line starts a comment.

@@ -126,8 +126,20 @@ void Analyzer::linearize(Characteristic& root) {
       c.linearization = {&c, entity_};
       continue;
     }
+    // Heirs of a characteristic cut for its size are cut too, silently: the error was reported.
+    if (std::any_of(c.bases.begin(), c.bases.end(), [&](const Characteristic* b) { return cut_.count(b) > 0; })) {
+      cut_.insert(&c);
+      c.linearization = {&c, entity_};
+      continue;
+    }
     std::string failure;
     if (auto rest = c3(c.bases, failure)) {
+      if (rest->size() > options_.max_ancestors) {
+        diags_.report(diag::DiagId::sema_too_many_ancestors, c.where, c.name, options_.max_ancestors);
+        cut_.insert(&c);
+        c.linearization = {&c, entity_};
+        continue;
+      }
       c.linearization.reserve(rest->size() + 1);
       c.linearization = {&c};
       c.linearization.insert(c.linearization.end(), rest->begin(), rest->end());

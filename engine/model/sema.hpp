@@ -15,6 +15,9 @@ struct SemaOptions {
   std::string installed_root;             ///< folder holding the installed stdlib/ (searched last)
   bool verbose = false;                   ///< also report links that closure narrows, as notes
   std::size_t max_files = 1'000;          ///< an import graph loads at most this many files
+  /// A characteristic has at most this many ancestors (`entity` included): each stores its own
+  /// linearisation, so the bound keeps memory linear in the number of characteristics.
+  std::size_t max_ancestors = 1'000;
   std::size_t max_input_bytes = 64U << 20U;
   temporal::SearchLimits temporal_limits{1'000'000, {}};
 };

@@ -528,7 +528,7 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
     if (owner_is_patient && static_cast<int>(i) == p->patient) expected = Type::object_of(&owner);
     if (v.type.kind != Type::Kind::unknown && !narrows(v.type, expected) && !narrows(expected, v.type)) {
       diags_.report(diag::DiagId::sema_constraint_param_type, declared.where, declared.var, describe(v.type),
-                    p->name, describe(p->params[i].type))
+                    p->name, describe(expected))
           .note(diag::DiagId::note_declared_here, p->where, p->name);
     } else if (v.type.kind == Type::Kind::unknown || narrows(expected, v.type)) {
       v.type = expected;  // the narrower of the two: what the primitive and the owner guarantee

@@ -365,6 +365,13 @@ TEST(SemaValues, PlainNumberIsPointedAtExactly) {
   EXPECT_EQ(a.text(d.range), "3");
 }
 
+TEST(SemaValues, CaretStopsBeforeAComment) {
+  Analysed a(std::string(thing) + "object o : thing { count = yes   # \"quoted\" in a comment\n  flag = 2 }\n");
+  EXPECT_EQ(a.ids(), (Ids{"sema_type_mismatch", "sema_type_mismatch"})) << a.messages();
+  EXPECT_EQ(a.text(a.diags.diagnostics()[0].range), "yes");
+  EXPECT_EQ(a.text(a.diags.diagnostics()[1].range), "2");
+}
+
 TEST(SemaValues, ReferenceRestrictedToACharacteristic) {
   // `mount : rack` holds a rack or nil; another object is a type error.
   Analysed a(std::string(thing) + "object not-a-rack : thing\nobject o : thing { mount = not-a-rack }\n");
@@ -501,7 +508,7 @@ TEST(SemaConstraints, FullFormPatientTypeMustFitTheOwner) {
   Analysed wrong(std::string(fig2_world) + "on pcb push(O? : rack, D?) { }\n");
   const diag::Diagnostic& d = wrong.only();
   EXPECT_EQ(d.id, DiagId::sema_constraint_param_type);
-  EXPECT_EQ(d.message, "'O?' is declared a rack here, but that parameter of 'push' is a physical-object");
+  EXPECT_EQ(d.message, "'O?' is declared a rack here, but that parameter of 'push' is a pcb");
   EXPECT_EQ(wrong.text(d.range), "O? : rack");
 }
 
@@ -1081,18 +1088,23 @@ TEST_F(SemaModules, AFanOfImportsStopsAtTheLimitWithOneError) {
 
 /// Analyses `text` on a thread with a stack of `bytes` (as a host application's worker thread
 /// might have), then exits with status 0: run it in a death test, so a crash fails only the test.
-[[noreturn]] void analyse_on_a_thread(const std::string& text, std::size_t bytes) {
+[[noreturn]] void analyse_on_a_thread(const std::string& text, std::size_t bytes, const SemaOptions& options = {}) {
   pthread_attr_t attr;
   pthread_attr_init(&attr);
   pthread_attr_setstacksize(&attr, bytes);
   pthread_t thread;
+  struct Job {
+    std::string text;
+    SemaOptions options;
+  };
   auto run = [](void* arg) -> void* {
+    const auto* job = static_cast<const Job*>(arg);
     diag::SourceManager sources;
     diag::DiagnosticEngine diags;
-    (void)analyse_text("deep.aip", *static_cast<const std::string*>(arg), sources, diags);
+    (void)analyse_text("deep.aip", job->text, sources, diags, job->options);
     return nullptr;
   };
-  std::string copy = text;
+  Job copy{text, options};
   if (pthread_create(&thread, &attr, run, &copy) != 0) std::exit(2);
   pthread_join(thread, nullptr);
   std::exit(0);
@@ -1108,18 +1120,37 @@ TEST(SemaLimits, DeepTaskChainDoesNotExhaustTheStack) {
   EXPECT_EXIT(analyse_on_a_thread(text, 1U << 20U), ::testing::ExitedWithCode(0), "");
 }
 
-TEST(SemaLimits, DeepCharacteristicChainDoesNotExhaustTheStack) {
-  // c0 : c1, c1 : c2, …: linearisation must neither recurse per level nor merge in cubic time.
-  constexpr int depth = 6000;
+std::string characteristic_chain(int depth) {
   std::string text = "object o : c0\n";
   for (int i = 0; i + 1 < depth; ++i)
     text += "characteristic c" + std::to_string(i) + " : c" + std::to_string(i + 1) + "\n";
-  text += "characteristic c" + std::to_string(depth - 1) + " { p : number = 1 }\n";
-  EXPECT_EXIT(analyse_on_a_thread(text, 512U << 10U), ::testing::ExitedWithCode(0), "");
-  Analysed a(text);
+  return text + "characteristic c" + std::to_string(depth - 1) + " { p : number = 1 }\n";
+}
+
+TEST(SemaLimits, DeepCharacteristicChainDoesNotExhaustTheStack) {
+  // c0 : c1, c1 : c2, …: linearisation must neither recurse per level nor merge in cubic time.
+  constexpr int depth = 6000;
+  std::string text = characteristic_chain(depth);
+  SemaOptions options;
+  options.max_ancestors = 10'000;
+  EXPECT_EXIT(analyse_on_a_thread(text, 512U << 10U, options), ::testing::ExitedWithCode(0), "");
+  Analysed a(text, options);
   EXPECT_EQ(a.messages(), "");
   EXPECT_EQ(a.model.characteristic("c0")->linearization.size(), static_cast<std::size_t>(depth) + 1);
   EXPECT_EQ(a.value("o", "p").quantity.si, 1);
+}
+
+TEST(SemaLimits, TooManyAncestorsIsOneError) {
+  // 50,000 levels: the characteristic past the bound is reported, its heirs are cut silently.
+  std::string text = characteristic_chain(50'000);
+  EXPECT_EXIT(analyse_on_a_thread(text, 512U << 10U), ::testing::ExitedWithCode(0), "");
+  Analysed a(text);
+  const diag::Diagnostic& d = a.only();
+  EXPECT_EQ(d.id, DiagId::sema_too_many_ancestors);
+  EXPECT_EQ(d.message, "characteristic 'c48999' has more than 1000 ancestors (raise the limit with --max-ancestors)");
+  EXPECT_EQ(a.text(d.range), "characteristic c48999 : c49000");
+  EXPECT_EQ(a.model.characteristic("c49000")->linearization.size(), 1001U);
+  EXPECT_EQ(a.model.characteristic("c0")->linearization.size(), 2U);
 }
 
 TEST(SemaLimits, DeepInheritanceCycleDoesNotExhaustTheStack) {
@@ -1127,7 +1158,9 @@ TEST(SemaLimits, DeepInheritanceCycleDoesNotExhaustTheStack) {
   std::string text;
   for (int i = 0; i < depth; ++i)
     text += "characteristic c" + std::to_string(i) + " : c" + std::to_string((i + 1) % depth) + "\n";
-  EXPECT_EXIT(analyse_on_a_thread(text, 512U << 10U), ::testing::ExitedWithCode(0), "");
+  SemaOptions options;
+  options.max_ancestors = 10'000;
+  EXPECT_EXIT(analyse_on_a_thread(text, 512U << 10U, options), ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ model::SemaOptions Driver::sema_options() const {
   o.installed_root = installed_root();
   o.verbose = options.verbose;
   o.max_files = options.max_files;
+  o.max_ancestors = options.max_ancestors;
   o.max_input_bytes = options.max_input_bytes;
   o.temporal_limits = search_limits();
   return o;

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-network-nodes", o.max_network_nodes, "largest temporal network read (default 4096 nodes)");
   app.add_option("--max-files", o.max_files, "most .aip files one run loads, imports included (default 1000)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--max-ancestors", o.max_ancestors, "most ancestors one characteristic may have (default 1000)")
+      ->check(CLI::PositiveNumber);
   app.add_option("-I,--include", o.include_dirs, "add DIR to the folders searched for imports (repeatable)")
       ->type_name("DIR")
       ->allow_extra_args(false);
