@@ -30,7 +30,7 @@ std::optional<std::string> ModuleLoader::resolve(const std::string& import, cons
   std::vector<fs::path> roots;
   if (fs::path(import).is_absolute()) roots.emplace_back();
   else {
-    roots.emplace_back(dir.empty() ? fs::path(".") : fs::path(dir));
+    roots.emplace_back(dir);  // empty: the current folder, and diagnostics name the file as written
     for (const std::string& d : options_.include_dirs) roots.emplace_back(d);
     if (!options_.installed_root.empty()) roots.emplace_back(options_.installed_root);
   }
