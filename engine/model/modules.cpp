@@ -19,6 +19,10 @@ std::string canonical(const std::string& path) {
   return ec ? path : p.string();
 }
 
+// Each nested import is a level of recursion while its file is followed; files are parsed one at a
+// time, so a level costs little, but the nesting must not grow with the input.
+constexpr std::size_t max_import_depth = 256;
+
 bool is_file(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
@@ -96,6 +100,10 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
       continue;
     }
     if (loaded_.count(c)) continue;
+    if (stack_.size() >= max_import_depth) {
+      diags_.report(diag::DiagId::sema_import_too_deep, at, max_import_depth);
+      continue;
+    }
     if (loaded_.size() >= options_.max_files) {  // once: a hostile fan of imports stops here
       if (!too_many_) diags_.report(diag::DiagId::sema_too_many_files, at, options_.max_files);
       too_many_ = true;

@@ -1084,6 +1084,19 @@ TEST_F(SemaModules, AFanOfImportsStopsAtTheLimitWithOneError) {
   EXPECT_EQ(a.text(a.diags.diagnostics()[0].range), "\"m4\"");
 }
 
+TEST_F(SemaModules, ImportsNestAtMost256Deep) {
+  // f0 imports f1, which imports f2, …: following them must not recurse without bound.
+  for (int i = 0; i < 300; ++i)
+    write("f" + std::to_string(i) + ".aip", "import \"f" + std::to_string(i + 1) + "\"\n");
+  write("f300.aip", "characteristic deepest\n");
+  Analysed a(std::vector<std::string>{path("f0.aip")}, SemaOptions{});
+  const diag::Diagnostic& d = a.only();
+  EXPECT_EQ(d.id, DiagId::sema_import_too_deep);
+  EXPECT_EQ(d.message, "imports nest more than 256 deep");
+  EXPECT_EQ(fs::path(a.sources.file(d.range.file).path()).filename(), "f255.aip");
+  EXPECT_EQ(a.model.characteristic("deepest"), nullptr);
+}
+
 // --- limits ---------------------------------------------------------------------------------------------
 
 /// Analyses `text` on a thread with a stack of `bytes` (as a host application's worker thread
