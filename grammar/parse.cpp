@@ -17,7 +17,7 @@ constexpr std::array<std::string_view, 8> decl_keywords = {"import", "primitive"
 // Skips whitespace and comments.
 const char* skip(const char* p, const char* end) {
   while (p != end) {
-    if (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == '\f' || *p == '\v') {
+    if (tokens::layout(static_cast<unsigned char>(*p))) {
       ++p;
     } else if (*p == '#') {
       while (p != end && *p != '\n') ++p;
@@ -67,6 +67,12 @@ std::optional<std::uint32_t> invalid_utf8(std::string_view text) {
   return std::nullopt;
 }
 
+// A '"' that opens a string without its closing quote on the same line.
+bool unterminated_string(const char* p, const char* end) {
+  std::string unused;
+  return p != end && *p == '"' && tokens::scan_string{}(p, end, unused) == 0;
+}
+
 }  // namespace
 
 std::string describe_token(std::string_view text, std::uint32_t offset) {
@@ -79,6 +85,11 @@ std::string describe_token(std::string_view text, std::uint32_t offset) {
   }
   std::string number;
   if (tokens::scan_number{}(p, end, number) > 0) return "'" + number + "'";
+  if (tokens::digit(static_cast<unsigned char>(*p))) {  // `0.4kg`: show all that is glued to the digits
+    const char* q = p + 1;
+    while (q != end && (tokens::name_char(static_cast<unsigned char>(*q)) || *q == '.')) ++q;
+    return "'" + std::string(p, q) + "'";
+  }
   if (*p == '"') return "a string";
   if (*p == '\n' || *p == '\r') return "the end of the line";
   auto c = static_cast<unsigned char>(*p);
@@ -98,6 +109,13 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
     return diag::SourceRange{file, offset, offset + len};
   };
 
+  // Whatever was expected there, a string that never closes is the mistake: say so at its quote.
+  auto report_unterminated = [&](std::uint32_t offset) {
+    if (!unterminated_string(start + offset, end)) return false;
+    diags.report(diag::DiagId::parse_unterminated_string, diag::SourceRange{file, offset, offset + 1});
+    return true;
+  };
+
   bool reported = false;
   ParseState state;
   state.start = start;
@@ -105,6 +123,7 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
     if (reported) return;  // the innermost failure is the precise one
     reported = true;
     offset = static_cast<std::uint32_t>(skip(start + offset, end) - start);  // at the token, not the space before
+    if (report_unterminated(offset)) return;
     diags.report(diag::DiagId::parse_expected, token_range(offset), expected, describe_token(text, offset));
   };
   state.bad_escape = [&](std::uint32_t b, std::uint32_t e) {
@@ -124,8 +143,7 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
     const char* before = it;
     bool ok = false;
     try {
-      ok = x3::phrase_parse(it, end, x3::with<parse_state_tag>(std::ref(state))[decl()],
-                            x3::char_(" \t\r\n\f\v") | x3::lexeme['#' >> *(x3::char_ - '\n')], d);
+      ok = x3::phrase_parse(it, end, x3::with<parse_state_tag>(std::ref(state))[decl()], skipper, d);
     } catch (const x3::expectation_failure<iterator_type>& e) {  // not caught by a rule: report it here
       state.expected(static_cast<std::uint32_t>(e.where() - start), e.which());
     }
@@ -134,7 +152,7 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
       it = skip(it, end);
       continue;
     }
-    if (!reported) {
+    if (!reported && !report_unterminated(static_cast<std::uint32_t>(before - start))) {
       auto offset = static_cast<std::uint32_t>(before - start);
       diags.report(diag::DiagId::parse_expected_declaration, token_range(offset), describe_token(text, offset));
     }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <type_traits>
 
 #include <boost/spirit/home/x3.hpp>
 
@@ -31,9 +32,14 @@ using decl_type = x3::rule<decl_class, ast::Decl>;
 BOOST_SPIRIT_DECLARE(decl_type)
 }  // namespace rules
 
-/// The skipper: whitespace and `#` comments.
-struct skipper_class;
 using iterator_type = const char*;
+
+/// Layout between tokens: whitespace (tokens::layout) and `#` comments. The parse driver and the
+/// rules' instantiation must agree on this type, so it is declared once, here.
+inline auto const skipper = x3::char_(" \t\r\n\f\v") | x3::lexeme['#' >> *(x3::char_ - '\n')];
+using skipper_type = std::remove_cv_t<decltype(skipper)>;
+using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
+using context_type = x3::context<parse_state_tag, std::reference_wrapper<ParseState>, phrase_context_type>;
 
 /// One top-level declaration.
 rules::decl_type const& decl();

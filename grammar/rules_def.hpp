@@ -45,71 +45,163 @@ struct report_expected : annotate {
   }
 };
 
+/// Succeeds, consuming nothing, where a name follows a number on its line and cannot start what
+/// comes next (no ':', '=', '.' or comparison after it): `0.4 lb` is a unit the author meant, not a
+/// property or a condition that lost its operator, and is reported as such.
+struct unknown_unit_parser : x3::parser<unknown_unit_parser> {
+  using attribute_type = x3::unused_type;
+  static bool const has_attribute = false;
+
+  template <typename It, typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr&) const {
+    const char* start = x3::get<parse_state_tag>(ctx).get().start;
+    auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    auto number_char = [](char c) { return tokens::digit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' ||
+                                           c == 'E' || c == '+' || c == '-'; };
+    // `first` may already be past the blanks (an optional separator skipped them): look both ways.
+    const char* q = first;
+    while (q != start && blank(q[-1])) --q;
+    const char* p = first;
+    while (p != last && blank(*p)) ++p;
+    if (p == q || q == start || !tokens::digit(static_cast<unsigned char>(q[-1]))) return false;
+    while (q != start && number_char(q[-1])) --q;
+    if (q != start && tokens::name_char(static_cast<unsigned char>(q[-1]))) return false;  // `board-7`
+    std::string name;
+    std::size_t n = tokens::scan_identifier{}(p, last, name);
+    if (n == 0) return false;
+    for (p += n; p != last && (tokens::layout(static_cast<unsigned char>(*p)) || *p == '#'); ++p)
+      if (*p == '#')
+        while (p + 1 != last && p[1] != '\n') ++p;  // a comment, up to its line break
+    return p == last || std::string_view(":=.!<>").find(*p) == std::string_view::npos;
+  }
+};
+inline unknown_unit_parser const unknown_unit_ahead{};
+
 #define AIP_RULE(name, attribute, words) \
   struct name##_class : annotate {};     \
   x3::rule<name##_class, attribute> const name = words;
 
+// The words are what a diagnostic prints after "expected": only the rules that follow a `>`
+// ever appear there, but every name is written for a procedure's author, not for the grammar.
 AIP_RULE(identifier, ast::Identifier, "a name")
-AIP_RULE(variable, ast::Variable, "a variable")
+AIP_RULE(variable, ast::Variable, "a variable such as 'Slot?'")
 AIP_RULE(symbol, ast::Identifier, "a name")
+AIP_RULE(attribute_name, ast::Identifier, "a property name after '.'")
 AIP_RULE(name_list, std::vector<ast::Identifier>, "a name")
 AIP_RULE(quantity, ast::Quantity, "a number")
 AIP_RULE(string_lit, ast::StringLit, "a string")
-AIP_RULE(bool_lit, ast::BoolLit, "yes or no")
-AIP_RULE(nil_lit, ast::NilLit, "nil")
-AIP_RULE(self_ref, ast::SelfRef, "self")
-AIP_RULE(path_root, ast::PathRoot, "a name, a variable or self")
-AIP_RULE(path, ast::Path, "a path")
+AIP_RULE(bool_lit, ast::BoolLit, "'yes' or 'no'")
+AIP_RULE(nil_lit, ast::NilLit, "'nil'")
+AIP_RULE(self_ref, ast::SelfRef, "'self'")
+AIP_RULE(path_root, ast::PathRoot, "a name, a variable or 'self'")
+AIP_RULE(path, ast::Path, "a path such as 'Slot?.occupied'")
 AIP_RULE(triple, ast::Triple, "a position (x, y, z)")
 AIP_RULE(scalar, ast::Scalar, "a value")
-AIP_RULE(set_lit, ast::SetLit, "a set")
+AIP_RULE(set_items, std::vector<ast::Scalar>, "a value or '}'")
+AIP_RULE(set_lit, ast::SetLit, "a set such as {a, b}")
 AIP_RULE(operand, ast::Operand, "a value")
+AIP_RULE(element_type, ast::Identifier, "the type of the elements (sets do not nest)")
 AIP_RULE(type_ref, ast::TypeRef, "a type")
-AIP_RULE(compare_op, std::string, "a comparison (=, !=, <, <=, >, >=)")
+AIP_RULE(compare_op, std::string, "a comparison operator (=, !=, <, <=, >, >=)")
 AIP_RULE(condition, ast::Condition, "a condition")
-AIP_RULE(block_kind, std::string, "subgoals, preconditions, main-effects or side-effects")
+AIP_RULE(block_kind, std::string, "a block kind (subgoals, preconditions, main-effects or side-effects)")
 AIP_RULE(block, ast::Block, "a condition block")
-AIP_RULE(param, ast::Param, "a parameter")
-AIP_RULE(param_list, std::vector<ast::Param>, "a parameter list")
+AIP_RULE(param, ast::Param, "a parameter such as 'O?' or 'O? : type'")
+AIP_RULE(params, std::vector<ast::Param>, "a parameter such as 'O?', or ')'")
+AIP_RULE(param_list, std::vector<ast::Param>, "'(' and the parameters")
+AIP_RULE(import_path, ast::StringLit, "the module's path in quotes, such as \"stdlib/primitives\"")
 AIP_RULE(import_decl, ast::Import, "an import")
 AIP_RULE(primitive_decl, ast::Primitive, "a primitive")
 AIP_RULE(constraint, ast::Constraint, "a constraint")
 AIP_RULE(property, ast::Property, "a property")
 AIP_RULE(assignment, ast::Assignment, "a property value")
-AIP_RULE(can, ast::Can, "a can list")
+AIP_RULE(primitive_names, std::vector<ast::Identifier>, "a primitive's name or '}'")
+AIP_RULE(can, ast::Can, "a can list 'can { primitive, ... }'")
 AIP_RULE(emit_lines, std::vector<ast::StringLit>, "an instruction string or a braced list of them")
+AIP_RULE(backend_name, ast::Identifier, "the name of a backend, such as val2")
+AIP_RULE(emitted_primitive, ast::Identifier, "the name of the primitive after the backend's name")
 AIP_RULE(emit, ast::Emit, "an emit")
-AIP_RULE(member, ast::Member, "a property, a property value, 'on', 'can', 'emit' or '}'")
-AIP_RULE(members, std::vector<ast::Member>, "a member list")
+AIP_RULE(member, ast::Member, "a member ('name = value', 'name : type', 'on', 'can' or 'emit')")
+AIP_RULE(members, std::vector<ast::Member>, "'{' and the members")
 AIP_RULE(characteristic, ast::Characteristic, "a characteristic")
-AIP_RULE(instance_kind, std::string, "object or agent")
+AIP_RULE(instance_kind, std::string, "'object' or 'agent'")
 AIP_RULE(instance, ast::Instance, "an object or agent")
 AIP_RULE(arg, ast::Arg, "an argument")
-AIP_RULE(call, ast::Call, "a call")
+AIP_RULE(args, std::vector<ast::Arg>, "an argument or ')'")
+AIP_RULE(call, ast::Call, "a call such as 'task(arguments)'")
 AIP_RULE(subtask, ast::Subtask, "a subtask")
-AIP_RULE(relation_name, ast::Identifier, "a relation name")
+AIP_RULE(relation_name, ast::Identifier, "a relation name (< > = m mi o oi d di s si f fi)")
+AIP_RULE(base_relation, ast::Identifier, "a relation name (< > = m mi o oi d di s si f fi)")
+AIP_RULE(relation_names, std::vector<ast::Identifier>, "a relation name (< > = m mi o oi d di s si f fi) or ']'")
 AIP_RULE(relation_set, ast::RelationSet, "a relation set such as [<, m]")
+AIP_RULE(link_target, ast::Identifier, "the label of a subtask after the relation")
 AIP_RULE(link, ast::Link, "a temporal link")
-AIP_RULE(task_member, ast::TaskMember, "a condition block, a subtask 'label : task(...)', a link 'a [<] b' or '}'")
+AIP_RULE(task_member, ast::TaskMember, "a condition block, a subtask 'label : task(...)' or a link 'a [<] b'")
 AIP_RULE(task, ast::Task, "a task")
-AIP_RULE(state_kind, std::string, "init or goal")
+AIP_RULE(state_kind, std::string, "'init' or 'goal'")
 AIP_RULE(state_block, ast::StateBlock, "an init or goal block")
 AIP_RULE(perform, ast::Perform, "a perform")
-AIP_RULE(agent_list, ast::AgentList, "an agent list")
-AIP_RULE(problem_member, ast::ProblemMember, "init, goal, perform, agents, object, agent or '}'")
+AIP_RULE(agent_names, std::vector<ast::Identifier>, "an agent's name or '}'")
+AIP_RULE(agent_list, ast::AgentList, "an agent list 'agents { name, ... }'")
+AIP_RULE(problem_member, ast::ProblemMember, "init, goal, perform, agents, object or agent")
 AIP_RULE(problem, ast::Problem, "a problem")
 #undef AIP_RULE
+
+// Punctuation with words of its own: where a '}' or ')' is expected, the message says what else
+// could have been there. These never fail silently: each is reached only after a `>`.
+#define AIP_WORDS(name, words)      \
+  struct name##_class {};           \
+  x3::rule<name##_class> const name = words;
+
+AIP_WORDS(close_set, "',' or '}'")
+AIP_WORDS(close_params, "',' or ')'")
+AIP_WORDS(close_names, "',' or '}'")
+AIP_WORDS(close_relations, "',' or ']' after a relation")
+AIP_WORDS(close_paren_relations, "a relation name (< > = m mi o oi d di s si f fi) or ')'")
+AIP_WORDS(close_conditions, "a condition or '}'")
+AIP_WORDS(close_blocks, "subgoals, preconditions, main-effects, side-effects or '}'")
+AIP_WORDS(close_members, "a member ('name = value', 'name : type', 'on', 'can' or 'emit') or '}'")
+AIP_WORDS(close_lines, "an instruction string or '}'")
+AIP_WORDS(close_task, "a condition block, a subtask 'label : task(...)', a link 'a [<] b' or '}'")
+AIP_WORDS(close_problem, "init, goal, perform, agents, object, agent or '}'")
+AIP_WORDS(open_call, "'(' after the task name")
+AIP_WORDS(unknown_unit, "a unit (kg, g, m, cm, mm, km, N, kN, rad, deg, s, ms, min, h, Nm, mNm) after the number")
+// A name that starts a member or a task member but is followed by nothing that could continue it.
+AIP_WORDS(after_property_name, "'=' and a value, or ':' and a type, after the property name")
+AIP_WORDS(after_label, "':' and a call (a subtask), or a relation and a label (a link), after the name")
+#undef AIP_WORDS
 
 struct decl_class : report_expected {};
 decl_type const decl = "a declaration";
 
 auto const condition_sep = -(lit(',') | lit(';'));
-auto const conditions = *(condition >> condition_sep);
+auto const conditions = *((unknown_unit_ahead > unknown_unit) | (condition >> condition_sep));
+auto const no_params = attr(std::vector<ast::Param>{});
+auto const no_args = attr(std::vector<ast::Arg>{});
+auto const no_names = attr(std::vector<ast::Identifier>{});
+auto const no_scalars = attr(std::vector<ast::Scalar>{});
+
+auto const close_set_def = lit('}');
+auto const close_params_def = lit(')');
+auto const close_names_def = lit('}');
+auto const close_relations_def = lit(']');
+auto const close_paren_relations_def = lit(')');
+auto const close_conditions_def = lit('}');
+auto const close_blocks_def = lit('}');
+auto const close_members_def = lit('}');
+auto const close_lines_def = lit('}');
+auto const close_task_def = lit('}');
+auto const close_problem_def = lit('}');
+auto const open_call_def = lit('(');
+auto const unknown_unit_def = x3::eps(false);
+auto const after_property_name_def = x3::eps(false);
+auto const after_label_def = x3::eps(false);
 
 auto const identifier_def = tokens::identifier_token;
 auto const variable_def = tokens::variable_token;
 auto const symbol_def = tokens::symbol_token;
-auto const name_list_def = identifier % ',';
+auto const attribute_name_def = tokens::identifier_token;
+auto const name_list_def = identifier >> *(',' > identifier);
 auto const quantity_def = tokens::number_token >> -tokens::unit_token;
 auto const string_lit_def = tokens::string_token;
 auto const bool_lit_def = (kw("yes") >> attr(true)) | (kw("no") >> attr(false)) | (kw("true") >> attr(true)) |
@@ -117,63 +209,76 @@ auto const bool_lit_def = (kw("yes") >> attr(true)) | (kw("no") >> attr(false)) 
 auto const nil_lit_def = kw("nil") >> attr(char(0));
 auto const self_ref_def = kw("self") >> attr(char(0));
 auto const path_root_def = variable | self_ref | identifier;
-auto const path_def = path_root >> +('.' > identifier);
-auto const triple_def = '(' >> quantity >> ',' > quantity > ',' > quantity > ')';
+auto const path_def = path_root >> +('.' > attribute_name);
+auto const triple_def = ('(' >> quantity >> ',') > quantity > ',' > quantity > ')';
 auto const scalar_def = bool_lit | nil_lit | quantity | string_lit | variable | symbol;
-auto const set_lit_def = '{' > -(scalar % ',') > '}';
+auto const set_items_def = ('}' >> no_scalars) | ((scalar >> *(',' > scalar)) > close_set);
+auto const set_lit_def = '{' > set_items;
 auto const operand_def = path | triple | set_lit | bool_lit | nil_lit | quantity | string_lit | variable | symbol;
-auto const type_ref_def = (kw("set") >> attr(true) > kw("of") > symbol) | (attr(false) >> symbol);
+auto const element_type_def = !kw("set") >> tokens::symbol_token;
+auto const type_ref_def = ((kw("set") >> attr(true)) > kw("of") > element_type) | (attr(false) >> symbol);
 auto const compare_op_def = x3::string("!=") | x3::string("<=") | x3::string(">=") | x3::string("=") |
                             x3::string("<") | x3::string(">");
-auto const condition_def = operand >> compare_op > operand;
+auto const condition_def = operand > compare_op > operand;
 auto const block_kind_def =
     kw_text("subgoals") | kw_text("preconditions") | kw_text("main-effects") | kw_text("side-effects");
-auto const block_def = block_kind > '{' > conditions > '}';
+auto const block_def = block_kind > '{' > conditions > close_conditions;
 auto const param_def = variable >> -(':' > type_ref);
-auto const param_list_def = '(' > -(param % ',') > ')';
-auto const import_decl_def = kw("import") > string_lit;
+auto const params_def = (')' >> no_params) | ((param >> *(',' > param)) > close_params);
+auto const param_list_def = '(' > params;
+auto const import_path_def = tokens::string_token;
+auto const import_decl_def = kw("import") > import_path;
 auto const primitive_decl_def = kw("primitive") > identifier > param_list;
-auto const constraint_def = kw("on") > -(&(identifier >> identifier) >> identifier) > identifier > param_list > '{' > *block > '}';
-auto const property_def = identifier >> ':' > type_ref > -('=' > operand);
-auto const assignment_def = identifier >> '=' > operand;
-auto const can_def = kw("can") > '{' > -(identifier % ',') > '}';
-auto const emit_lines_def = ('{' > *string_lit > '}') | x3::repeat(1)[string_lit];
-auto const emit_def = kw("emit") > identifier > identifier > param_list > emit_lines;
-auto const member_def = constraint | can | emit | property | assignment;
-auto const members_def = '{' > *member > '}';
+auto const constraint_def = kw("on") > -(&(identifier >> identifier) >> identifier) > identifier > param_list > '{' >
+                            *block > close_blocks;
+auto const property_def = (identifier >> ':') > type_ref > -('=' > operand);
+auto const assignment_def = (identifier >> '=') > operand;
+auto const primitive_names_def = ('}' >> no_names) | ((identifier >> *(',' > identifier)) > close_names);
+auto const can_def = kw("can") > '{' > primitive_names;
+auto const emit_lines_def = ('{' > *string_lit > close_lines) | x3::repeat(1)[string_lit];
+auto const backend_name_def = tokens::identifier_token;
+auto const emitted_primitive_def = tokens::identifier_token;
+auto const emit_def = kw("emit") > backend_name > emitted_primitive > param_list > emit_lines;
+auto const member_def = (unknown_unit_ahead > unknown_unit) | constraint | can | emit | property | assignment |
+                        (x3::omit[identifier] > after_property_name);
+auto const members_def = '{' > *member > close_members;
 auto const characteristic_def = kw("characteristic") > identifier > -(':' > name_list) > -members;
 auto const instance_kind_def = kw_text("object") | kw_text("agent");
 auto const instance_def = instance_kind > identifier > ':' > name_list > -members;
 auto const arg_def = operand >> -(':' > type_ref);
-auto const call_def = identifier >> '(' > -(arg % ',') > ')';
-auto const subtask_def = identifier >> ':' > call;
+auto const args_def = (')' >> no_args) | ((arg >> *(',' > arg)) > close_params);
+auto const call_def = identifier > open_call > args;
+auto const subtask_def = (identifier >> ':') > call;
 auto const relation_name_def = tokens::relation_name_token;
-auto const relation_set_def = ('[' > -(relation_name % ',') > ']') | ('(' > *relation_name > ')') |
-                              x3::repeat(1)[relation_name];
-auto const link_def = identifier >> relation_set > identifier;
-auto const task_member_def = block | subtask | link;
-auto const task_def = kw("task") > identifier > param_list > '{' > *task_member > '}';
+auto const base_relation_def = tokens::base_relation_token;
+auto const relation_names_def =
+    (']' >> no_names) | ((relation_name >> *(',' > relation_name)) > close_relations);
+auto const relation_set_def = ('[' > relation_names) | ('(' > *relation_name > close_paren_relations) |
+                              x3::repeat(1)[base_relation];
+auto const link_target_def = tokens::identifier_token;
+auto const link_def = (identifier >> relation_set) > link_target;
+auto const task_member_def = block | subtask | link | (x3::omit[identifier] > after_label);
+auto const task_def = kw("task") > identifier > param_list > '{' > *task_member > close_task;
 auto const state_kind_def = kw_text("init") | kw_text("goal");
-auto const state_block_def = state_kind > '{' > conditions > '}';
+auto const state_block_def = state_kind > '{' > conditions > close_conditions;
 auto const perform_def = kw("perform") > call;
-auto const agent_list_def = kw("agents") > '{' > -(identifier % ',') > '}';
+auto const agent_names_def = ('}' >> no_names) | ((identifier >> *(',' > identifier)) > close_names);
+auto const agent_list_def = kw("agents") > '{' > agent_names;
 auto const problem_member_def = state_block | perform | agent_list | instance;
-auto const problem_def = kw("problem") > identifier > '{' > *problem_member > '}';
+auto const problem_def = kw("problem") > identifier > '{' > *problem_member > close_problem;
 auto const decl_def = import_decl | primitive_decl | characteristic | constraint | instance | task | problem;
 
-BOOST_SPIRIT_DEFINE(identifier, variable, symbol, name_list, quantity, string_lit, bool_lit, nil_lit, self_ref, path_root, path, triple,
-                    scalar, set_lit, operand, type_ref, compare_op, condition, block_kind, block, param, param_list,
-                    import_decl, primitive_decl, constraint, property, assignment, can, emit_lines, emit, member,
-                    members, characteristic, instance_kind, instance, arg, call, subtask, relation_name, relation_set,
-                    link, task_member, task, state_kind, state_block, perform, agent_list, problem_member, problem,
-                    decl)
+BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, quantity, string_lit, bool_lit, nil_lit,
+                    self_ref, path_root, path, triple, scalar, set_items, set_lit, operand, element_type, type_ref,
+                    compare_op, condition, block_kind, block, param, params, param_list, import_path, import_decl,
+                    primitive_decl, constraint, property, assignment, primitive_names, can, emit_lines, emit, member,
+                    members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args, call, subtask, relation_name,
+                    base_relation, relation_names, relation_set, link_target, link, task_member, task, state_kind,
+                    state_block, perform, agent_names, agent_list, problem_member, problem, decl)
+BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions,
+                    close_blocks, close_members, close_lines, close_task, close_problem, open_call, unknown_unit, after_property_name,
+                    after_label)
 
 }  // namespace rules
-
-/// Whitespace and comments between tokens.
-inline auto const skipper = x3::char_(" \t\r\n\f\v") | x3::lexeme['#' >> *(x3::char_ - '\n')];
-using skipper_type = std::remove_cv_t<decltype(skipper)>;
-using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
-using context_type = x3::context<parse_state_tag, std::reference_wrapper<ParseState>, phrase_context_type>;
 
 }  // namespace aip::grammar

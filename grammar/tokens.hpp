@@ -23,6 +23,8 @@ inline bool is_keyword(std::string_view s) {
   return false;
 }
 
+/// Layout between tokens (the skipper's whitespace). A relation name ends at any of it.
+inline bool layout(unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 inline bool name_start(unsigned char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c >= 0x80; }
 inline bool name_char(unsigned char c) { return name_start(c) || (c >= '0' && c <= '9') || c == '-'; }
 inline bool digit(unsigned char c) { return c >= '0' && c <= '9'; }
@@ -129,21 +131,38 @@ struct scan_string {
   }
 };
 
-/// A relation name inside a relation set: a run of characters up to space, comma or bracket.
+/// A relation name inside a relation set: a name (`m`, `mi`, or a typo such as `mj`, which the
+/// analyser reports with the nearest relation), or a run of other characters (`<`, `>=`), so that
+/// `a<b` splits as the reader sees it. It ends at layout and at the punctuation of a link.
 struct scan_relation_name {
   std::size_t operator()(const char* p, const char* end, std::string& text) const {
-    const char* q = p;
-    auto stop = [](char c) {
-      return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ',' || c == '[' || c == ']' || c == '(' ||
-             c == ')' || c == '#' || c == '{' || c == '}';
-    };
-    while (q != end && !stop(*q)) ++q;
-    text.assign(p, static_cast<std::size_t>(q - p));
-    return static_cast<std::size_t>(q - p);
+    std::size_t n = scan_name(p, end);
+    if (n == 0) {
+      auto other = [](unsigned char c) {
+        return !layout(c) && !name_char(c) && c != ',' && c != '[' && c != ']' && c != '(' && c != ')' &&
+               c != '#' && c != '{' && c != '}' && c != '?';
+      };
+      while (p + n != end && other(static_cast<unsigned char>(p[n]))) ++n;
+    }
+    text.assign(p, n);
+    return n;
   }
 };
 
-/// A unit after a number: one of the known unit names, not the start of a path.
+/// A relation written alone between two labels (`a < b`, `a m b`): one of the 13 names exactly.
+/// Anything else there is more likely a subtask without its ':' than a misspelt relation.
+struct scan_base_relation {
+  std::size_t operator()(const char* p, const char* end, std::string& text) const {
+    static constexpr std::array<std::string_view, 13> relations = {"<", ">", "=", "m", "mi", "o", "oi",
+                                                                   "d", "di", "s", "si", "f", "fi"};
+    std::size_t n = scan_relation_name{}(p, end, text);
+    for (std::string_view r : relations)
+      if (r == text) return n;
+    return 0;
+  }
+};
+
+/// A unit name (not the start of a path).
 struct scan_unit {
   std::size_t operator()(const char* p, const char* end, std::string& text) const {
     static constexpr std::array<std::string_view, 16> units = {"kg", "g", "m", "cm", "mm", "km", "N", "kN",
@@ -161,13 +180,35 @@ struct scan_unit {
   }
 };
 
-inline token_parser<scan_unit> const unit_token{};
+/// The unit of a quantity: on the number's line, after spaces or tabs only. Otherwise a property
+/// named like a unit would be read as the unit of a number on the line before (`count = 3`, then
+/// `s = 4`). This parser does its own skipping: the skipper would cross line breaks and comments.
+struct unit_parser : x3::parser<unit_parser> {
+  using attribute_type = std::string;
+  static bool const has_attribute = true;
+
+  template <typename It, typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr& attr) const {
+    It p = first;
+    while (p != last && (*p == ' ' || *p == '\t')) ++p;
+    if (p == last) return false;
+    std::string text;
+    std::size_t n = scan_unit{}(&*p, &*p + (last - p), text);
+    if (n == 0) return false;
+    x3::traits::move_to(text, attr);
+    first = p + static_cast<std::ptrdiff_t>(n);
+    return true;
+  }
+};
+
+inline unit_parser const unit_token{};
 inline token_parser<scan_identifier> const identifier_token{};
 inline token_parser<scan_symbol> const symbol_token{};
 inline token_parser<scan_variable> const variable_token{};
 inline token_parser<scan_number> const number_token{};
 inline token_parser<scan_string> const string_token{};
 inline token_parser<scan_relation_name> const relation_name_token{};
+inline token_parser<scan_base_relation> const base_relation_token{};
 
 /// A keyword: the exact word, not followed by a name character or '?'.
 struct keyword_parser : x3::parser<keyword_parser> {
