@@ -131,9 +131,9 @@ struct scan_string {
   }
 };
 
-/// A relation name inside a relation set: a name (`m`, `mi`, or a typo such as `mj`, which the
-/// analyser reports with the nearest relation), or a run of other characters (`<`, `>=`), so that
-/// `a<b` splits as the reader sees it. It ends at layout and at the punctuation of a link.
+/// A relation name inside a relation set: a name (`m`, `mi`, or a typo such as `mj`, left to the
+/// analyser, which names the 13), or a run of other characters (`<`, or a typo such as `=<`), so
+/// that `a<b` splits as the reader sees it. It ends at layout and at the punctuation of a link.
 struct scan_relation_name {
   std::size_t operator()(const char* p, const char* end, std::string& text) const {
     std::size_t n = scan_name(p, end);

@@ -109,7 +109,7 @@ TEST(Lexical, RelationNamesEndAtLayoutAndSplitFromLabels) {
     for (const ast::Identifier& r : l->relation.bases) text += " " + r.name;
     links.push_back(text + " " + l->to.name);
   }
-  // A misspelt name in a set (`mj`) is the analyser's to report, with the nearest relation.
+  // A misspelt name in a set (`mj`) is the analyser's to report.
   EXPECT_EQ(links, (std::vector<std::string>{"a < b", "c < m mi mj d", "e < = f", "g < > h"}));
 }
 
