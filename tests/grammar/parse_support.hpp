@@ -147,8 +147,8 @@ inline bool is_layout(std::string_view s) {
 
 /// Checks what must hold after any parse of `text` (file `id`), of any bytes: diagnostics are
 /// syntax errors with ranges inside the file (text that is not UTF-8 gets one and nothing else); declarations are in order, inside the file, without
-/// overlap; and a parse without errors accounted for every byte that is not layout. Returns what
-/// is violated, or "".
+/// overlap; a parse without errors accounted for every byte that is not layout; and an "expected"
+/// message names what was expected in words, not by a parser's type. Returns what is violated, or "".
 inline std::string check_invariants(std::string_view text, diag::FileId id, const diag::DiagnosticEngine& diags,
                                     const ast::File& file) {
   const auto size = static_cast<std::uint32_t>(text.size());
@@ -162,6 +162,11 @@ inline std::string check_invariants(std::string_view text, diag::FileId id, cons
     if (d.id == diag::DiagId::not_utf8 && (diags.diagnostics().size() != 1 || !file.decls.empty()))
       return "a file that is not UTF-8 is refused whole, with one error";
     if (d.id == diag::DiagId::too_many_errors) continue;
+    if (d.id == diag::DiagId::parse_expected) {  // what was expected is said in words, never by X3's names
+      std::string expected = d.message.substr(0, d.message.rfind(", found "));
+      for (const char* internal : {"a token", "boost", "spirit", "unused"})
+        if (expected.find(internal) != std::string::npos) return "an expectation named by the grammar: " + d.message;
+    }
     // "found the end of the file" points at the one byte past the end.
     bool at_end = d.range.begin == size && d.range.end == size + 1;
     if (d.range.file != id || d.range.begin > d.range.end || (d.range.end > size && !at_end))

@@ -144,6 +144,16 @@ TEST(Recovery, OneErrorPerBrokenDeclarationAndTheGoodOnesKept) {
   EXPECT_EQ(testing::check_invariants(p), "");
 }
 
+// The property tests and the fuzzer rely on this check to catch a `>` before a parser without words.
+TEST(Diagnostics, AnExpectationWithoutWordsBreaksTheInvariants) {
+  Parsed p("primitive p()");
+  ASSERT_EQ(testing::check_invariants(p), "");
+  diag::DiagnosticEngine diags;
+  diags.report(diag::DiagId::parse_expected, diag::SourceRange{p.id, 0, 9}, "a token", "'primitive'");
+  EXPECT_EQ(testing::check_invariants(p.text(), p.id, diags, p.file),
+            "an expectation named by the grammar: expected a token, found 'primitive'");
+}
+
 TEST(Recovery, StopsAtTheErrorLimit) {
   std::string text;
   for (int k = 0; k < 200; ++k) text += "object o" + std::to_string(k) + " : c { m = }\n";
