@@ -1,5 +1,6 @@
 #include "aip/planner/check.hpp"
 
+#include <algorithm>
 #include <array>
 #include <numeric>
 #include <random>
@@ -83,6 +84,7 @@ class Executor {
       if (find(p) == p && indegree[p] == 0) ready.push_back(p);
     }
     State state = initial_;
+    running_.clear();
     std::size_t done = 0;
     while (!ready.empty()) {
       std::uniform_int_distribution<std::size_t> pick(0, ready.size() - 1);
@@ -124,9 +126,22 @@ class Executor {
       }
     }
     for (const auto& [f, w] : writes) state.set(f, w.first);
+    // Steps that end here are done; those still running must keep their conditions.
+    for (std::uint32_t p : points) {
+      if (p % 2 == 1) running_.erase(std::remove(running_.begin(), running_.end(), p / 2), running_.end());
+    }
+    if (!writes.empty()) {
+      for (std::uint32_t r : running_) {
+        const GroundStep& s = plan_.steps[r];
+        for (const GroundCondition& c : s.conditions) {
+          if (!holds(c, state)) return fmt::format("{}: {} stops holding while it runs", s.name, c.text);
+        }
+      }
+    }
     for (std::uint32_t p : points) {
       if (p % 2 != 0) continue;
       const GroundStep& s = plan_.steps[p / 2];
+      if (s.maintained) running_.push_back(p / 2);
       for (const GroundCondition& c : s.conditions) {
         if (!holds(c, state)) {
           std::optional<ConstId> have = c.binding ? std::optional<ConstId>(c.lhs) : state.get(c.fluent);
@@ -161,6 +176,7 @@ class Executor {
   std::vector<std::uint32_t> parent_;
   std::vector<std::vector<std::uint32_t>> successors_;
   std::vector<std::uint32_t> indegree_;
+  std::vector<std::uint32_t> running_;  ///< steps that have started, keep conditions and have not ended
 };
 
 }  // namespace

@@ -28,6 +28,7 @@ struct GroundStep {
   std::string name;
   std::vector<GroundCondition> conditions;          ///< must hold as the step starts
   std::vector<std::pair<Fluent, ConstId>> effects;  ///< hold from its end on
+  bool maintained = false;                          ///< conditions hold while it runs, too (primitives)
 };
 
 struct GroundPlan {

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "aip/planner/relations.hpp"
 #include "aip/temporal/composition.hpp"
 #include "aip/temporal/path_consistency.hpp"
 #include "aip/temporal/search.hpp"
@@ -14,6 +15,11 @@ namespace aip::planner {
 
 using temporal::Base;
 using temporal::Relation;
+using relations::ends_after_start;
+using relations::ends_before_end;
+using relations::ends_before_start;
+using relations::ends_no_earlier;
+using relations::starts_no_later;
 
 Domain::Domain(const model::Model& m) : model(m) {
   for (const model::Characteristic& c : m.characteristics) {
@@ -37,32 +43,10 @@ std::vector<int> Expansion::leaves() const {
 
 namespace {
 
-// The relations R with x R y whose endpoints satisfy `pred(x1, x2, y1, y2)`, found by
-// enumerating endpoint orderings as the composition table is.
-template <typename Pred>
-constexpr Relation where(Pred pred) {
-  Relation r;
-  for (int x1 = 0; x1 < 4; ++x1) {
-    for (int x2 = x1 + 1; x2 < 4; ++x2) {
-      for (int y1 = 0; y1 < 4; ++y1) {
-        for (int y2 = y1 + 1; y2 < 4; ++y2) {
-          if (pred(x1, x2, y1, y2)) r |= temporal::relate(x1, x2, y1, y2);
-        }
-      }
-    }
-  }
-  return r;
-}
 
 // Every base in `have` lies in `allowed`.
 bool within(Relation have, Relation allowed) { return (have & ~allowed).is_empty(); }
 
-const Relation ends_before_start = where([](int, int x2, int y1, int) { return x2 <= y1; });  // [<, m]
-const Relation ends_before_end = where([](int, int x2, int, int y2) { return x2 < y2; });
-const Relation ends_after_start = where([](int, int x2, int y1, int) { return x2 > y1; });
-const Relation starts_no_later = where([](int x1, int, int y1, int) { return x1 <= y1; });
-const Relation ends_no_earlier = where([](int, int x2, int, int y2) { return x2 >= y2; });
-const Relation within_parent = where([](int x1, int x2, int y1, int y2) { return y1 <= x1 && x2 <= y2; });
 
 using Names = std::map<std::string, Term>;
 
@@ -349,7 +333,7 @@ class Expander {
     for (const ExpansionNode& n : out_.nodes) net.add_node(n.label.empty() ? root.name : n.label);
     for (std::size_t i = 0; i < out_.nodes.size(); ++i) {
       const ExpansionNode& n = out_.nodes[i];
-      if (n.parent >= 0) net.constrain(static_cast<temporal::NodeId>(i), static_cast<temporal::NodeId>(n.parent), within_parent);
+      if (n.parent >= 0) net.constrain(static_cast<temporal::NodeId>(i), static_cast<temporal::NodeId>(n.parent), relations::within);
       if (!n.task) continue;
       for (std::size_t a = 0; a < n.children.size(); ++a) {
         for (std::size_t b = a + 1; b < n.children.size(); ++b) {
@@ -536,7 +520,8 @@ Abstraction abstract(const Domain& d, const Expansion& e) {
           if (w == p || w == c) continue;
           for (const Effect& x : node(w).effects) {
             if (!may_alias(x.fluent, l.fluent)) continue;
-            if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), ends_after_start)) safe = false;
+            const Relation until = node(c).primitive ? ends_no_earlier : ends_after_start;
+            if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), until)) safe = false;
           }
         }
         if (safe) {

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "aip/planner/relations.hpp"
 #include "aip/temporal/composition.hpp"
 #include "aip/temporal/path_consistency.hpp"
 
@@ -33,21 +34,13 @@ namespace {
 using temporal::Base;
 using temporal::NodeId;
 using temporal::Relation;
+using relations::ends_after_start;
+using relations::ends_before_end;
+using relations::ends_before_start;
+using relations::ends_no_earlier;
+using relations::starts_no_later;
 
-template <typename Pred>
-constexpr Relation where(Pred pred) {
-  Relation r;
-  for (int x1 = 0; x1 < 4; ++x1)
-    for (int x2 = x1 + 1; x2 < 4; ++x2)
-      for (int y1 = 0; y1 < 4; ++y1)
-        for (int y2 = y1 + 1; y2 < 4; ++y2)
-          if (pred(x1, x2, y1, y2)) r |= temporal::relate(x1, x2, y1, y2);
-  return r;
-}
 
-const Relation ends_before_start = where([](int, int x2, int y1, int) { return x2 <= y1; });
-const Relation ends_before_end = where([](int, int x2, int, int y2) { return x2 < y2; });
-const Relation ends_after_start = where([](int, int x2, int y1, int) { return x2 > y1; });
 
 bool within(Relation have, Relation allowed) { return (have & ~allowed).is_empty(); }
 
@@ -626,6 +619,13 @@ class Search {
 
   // --- threats --------------------------------------------------------------------------------
 
+  // A primitive's conditions must hold while it runs, so a threat is harmless only once the
+  // consumer has ended (it may end with it: effects at the same instant come after); a task's
+  // hold as it starts, and its own subtasks change them.
+  Relation protected_until(int consumer) const {
+    return steps_[static_cast<std::size_t>(consumer)].primitive ? ends_no_earlier : ends_after_start;
+  }
+
   // The effect of step t that may defeat the link, or -1.
   int threat_effect(const Threat& th) const {
     const CausalLink& k = links_[static_cast<std::size_t>(th.link)];
@@ -636,7 +636,7 @@ class Search {
       if (!possibly_same(x.fluent, k.condition.fluent)) continue;
       if (necessarily_satisfies(x.value, k.condition.op, k.condition.value)) continue;
       const bool before = k.producer != init_step && within(rel(th.step, k.producer), ends_before_end);
-      const bool after = within(rel(th.step, k.consumer), ends_after_start);
+      const bool after = within(rel(th.step, k.consumer), protected_until(k.consumer));
       if (before || after) continue;
       return static_cast<int>(e);
     }
@@ -669,7 +669,7 @@ class Search {
     std::vector<temporal::Edge> changed;
     Resolution r{Resolution::Kind::promotion, th.step, th.link};
     switch (c.kind) {
-      case Choice::Kind::promote: constrain(th.step, k.consumer, ends_after_start, changed); break;
+      case Choice::Kind::promote: constrain(th.step, k.consumer, protected_until(k.consumer), changed); break;
       case Choice::Kind::demote:
         r.kind = Resolution::Kind::demotion;
         constrain(th.step, k.producer, ends_before_end, changed);
@@ -1038,6 +1038,7 @@ GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* 
     const PlanStep& s = p.steps[i];
     GroundStep gs;
     gs.name = i < 2 ? s.name : s.name + " " + call_text(d, p, s);
+    gs.maintained = s.primitive != nullptr;
     if (i != 1) {  // the goal's conditions are checked at the end, after every effect
       for (const Literal& l : s.subgoals) gs.conditions.push_back(condition(l));
       for (const Literal& l : s.preconditions) gs.conditions.push_back(condition(l));

@@ -19,6 +19,24 @@ namespace aip::temporal {
   return x2 < y2 ? Base::during : Base::overlapped_by;
 }
 
+/// The relations R such that x R y holds for some placement of the endpoints satisfying
+/// `pred(x1, x2, y1, y2)` (four points suffice for any two intervals): `relations_where([](int,
+/// int x2, int y1, int) { return x2 <= y1; })` is `[<, m]`, "x ends before y starts".
+template <typename Pred>
+[[nodiscard]] constexpr Relation relations_where(Pred pred) {
+  Relation r;
+  for (int x1 = 0; x1 < 4; ++x1) {
+    for (int x2 = x1 + 1; x2 < 4; ++x2) {
+      for (int y1 = 0; y1 < 4; ++y1) {
+        for (int y2 = y1 + 1; y2 < 4; ++y2) {
+          if (pred(x1, x2, y1, y2)) r |= relate(x1, x2, y1, y2);
+        }
+      }
+    }
+  }
+  return r;
+}
+
 /// Composition tables. `base[a][b]` holds every c such that x a y and y b z allow x c z; it is
 /// computed once by enumerating all placements of three intervals on six points (enough to realise
 /// every endpoint ordering of three intervals). Set composition splits each 13-bit set into its

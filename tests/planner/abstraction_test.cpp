@@ -2,33 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <sstream>
 
-#include "aip/diag/diagnostic.hpp"
-#include "aip/diag/render.hpp"
-#include "aip/model/sema.hpp"
 #include "aip/planner/expansion.hpp"
+#include "planner/load.hpp"
 
 namespace aip::planner {
 namespace {
 
-struct Loaded {
-  diag::SourceManager sources;
-  diag::DiagnosticEngine diags;
-  model::Model model;
-};
-
 // Analyses `text` with the repository on the import path, so `import "stdlib/tasks"` works.
-std::unique_ptr<Loaded> load(const std::string& text) {
-  auto l = std::make_unique<Loaded>();
-  model::SemaOptions options;
-  options.include_dirs = {AIP_SOURCE_DIR};
-  l->model = model::analyse_text("test.aip", text, l->sources, l->diags, options);
-  std::ostringstream listing;
-  diag::render_text(listing, l->sources, l->diags.diagnostics());
-  EXPECT_FALSE(l->diags.has_errors()) << listing.str();
-  return l;
-}
+std::unique_ptr<testing::Loaded> load(const std::string& text) { return testing::load_text(text); }
 
 std::vector<std::string> texts(const Domain& d, const Expansion& e, const std::vector<Literal>& ls) {
   std::vector<std::string> out;

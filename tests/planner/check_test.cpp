@@ -66,6 +66,25 @@ TEST(CheckPlan, AConsumerThatMayStartFirstFails) {
   EXPECT_FALSE(either.ok);
 }
 
+TEST(CheckPlan, APrimitiveKeepsItsConditionsWhileItRuns) {
+  Fixture f;
+  State init;
+  init.set(f.fluent("p"), f.yes);
+  GroundPlan p;
+  p.steps.push_back({"hold", {f.needs("p", f.yes)}, {}, true});
+  p.steps.push_back({"undo", {}, {{f.fluent("p"), f.no}}});
+  p.network = temporal::Network(2);
+  p.network.set(1, 0, Relation(Base::during));  // undo ends while hold runs
+  CheckResult c = check_plan(f.d, init, p, {});
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.failure.find("hold: p = yes stops holding while it runs"), std::string::npos) << c.failure;
+  p.network.set(1, 0, Relation(Base::finishes));  // ends with it: the condition held throughout
+  EXPECT_TRUE(check_plan(f.d, init, p, {}).ok);
+  p.steps[0].maintained = false;  // a task's conditions hold as it starts only
+  p.network.set(1, 0, Relation(Base::during));
+  EXPECT_TRUE(check_plan(f.d, init, p, {}).ok);
+}
+
 TEST(CheckPlan, UnknownValuesSatisfyNothing) {
   Fixture f;
   GroundPlan p;

@@ -18,6 +18,7 @@ struct PlanArgs {
   std::vector<std::string> files;
   std::string problem;
   std::string format = "text";
+  bool explain = false;
 };
 
 std::string relation_text(temporal::Relation r) { return temporal::to_string(r); }
@@ -71,6 +72,83 @@ std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, co
   return out;
 }
 
+// Why each step is there: the conditions it gives and, step by step, the reasons up to the goal;
+// then how each threat was resolved (the paper's "explaining planner rationale").
+std::string explain_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
+  const planner::Plan& p = r.plan;
+  auto top_of = [&](int s) {
+    for (int guard = 0; p.steps[static_cast<std::size_t>(s)].parent >= 0 && guard < 100'000; ++guard) {
+      s = p.steps[static_cast<std::size_t>(s)].parent;
+    }
+    return s;
+  };
+  auto cond = [&](const planner::CausalLink& k) { return planner::to_string(d, p, k.condition); };
+  // "which achieves goal …" or "which is part of T, there to give … for …": the chain from a
+  // consumer up to the goal, each link of it once.
+  auto chain = [&](int consumer) {
+    std::string out;
+    std::vector<bool> seen(p.links.size(), false);
+    for (int c = consumer, guard = 0; guard < 1000; ++guard) {
+      if (c == 1) return out;
+      const int top = top_of(c);
+      if (top != c) out += fmt::format(", within {}", p.steps[static_cast<std::size_t>(top)].name);
+      const int reason = p.steps[static_cast<std::size_t>(top)].reason;
+      if (reason < 0 || static_cast<std::size_t>(reason) >= p.links.size() || seen[static_cast<std::size_t>(reason)]) {
+        return out + (top >= 2 && reason < 0 ? fmt::format(" (the task {} performs)", problem.name) : "");
+      }
+      seen[static_cast<std::size_t>(reason)] = true;
+      const planner::CausalLink& k = p.links[static_cast<std::size_t>(reason)];
+      out += k.consumer == 1 ? fmt::format(", which achieves the goal {}", cond(k))
+                             : fmt::format(", which gives {} for {}", cond(k), p.steps[static_cast<std::size_t>(k.consumer)].name);
+      c = k.consumer;
+    }
+    return out;
+  };
+  std::string out = fmt::format("rationale of the plan for {}\n", problem.name);
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const planner::PlanStep& st = p.steps[i];
+    out += fmt::format("{} = {}\n", st.name, planner::call_text(d, p, st));
+    if (st.parent >= 0) out += fmt::format("  is {} of {}\n", st.label, p.steps[static_cast<std::size_t>(st.parent)].name);
+    for (const planner::CausalLink& k : p.links) {
+      if (!k.active || k.producer != static_cast<int>(i)) continue;
+      if (k.consumer == 1) {
+        out += fmt::format("  achieves the goal {}\n", cond(k));
+      } else {
+        out += fmt::format("  establishes {} for {}{}\n", cond(k), p.steps[static_cast<std::size_t>(k.consumer)].name,
+                           chain(k.consumer));
+      }
+    }
+  }
+  if (!p.resolutions.empty()) out += "threats resolved\n";
+  for (const planner::Resolution& res : p.resolutions) {
+    const planner::CausalLink& k = p.links[static_cast<std::size_t>(res.link)];
+    const std::string& t = p.steps[static_cast<std::size_t>(res.threat)].name;
+    const std::string& producer = p.steps[static_cast<std::size_t>(k.producer)].name;
+    const std::string& consumer = p.steps[static_cast<std::size_t>(k.consumer)].name;
+    const std::string threat = fmt::format("it could defeat {} ({} to {})", cond(k), producer, consumer);
+    switch (res.kind) {
+      case planner::Resolution::Kind::promotion:
+        out += p.steps[static_cast<std::size_t>(k.consumer)].primitive
+                   ? fmt::format("  {} promoted: it ends no earlier than {} ends; {}\n", t, consumer, threat)
+                   : fmt::format("  {} promoted: it ends after {} starts; {}\n", t, consumer, threat);
+        break;
+      case planner::Resolution::Kind::demotion:
+        out += fmt::format("  {} demoted: it ends before {} ends; {}\n", t, producer, threat);
+        break;
+      case planner::Resolution::Kind::separation:
+        out += fmt::format("  {} separated: its object is kept apart from the protected one; {}\n", t, threat);
+        break;
+      case planner::Resolution::Kind::codesignation:
+        out += fmt::format("  {} gives the protected value itself; {}\n", t, threat);
+        break;
+      case planner::Resolution::Kind::white_knight:
+        out += fmt::format("  {} is followed by a step that gives the condition again; {}\n", t, threat);
+        break;
+    }
+  }
+  return out;
+}
+
 int plan(Driver& d, const PlanArgs& args) {
   model::Model m = model::analyse(args.files, d.sources, d.diags, d.sema_options());
   if (d.failed_to_load() || d.diags.has_errors()) {
@@ -116,7 +194,7 @@ int plan(Driver& d, const PlanArgs& args) {
     if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(domain, r, *problem)).c_str(), stderr);
     return static_cast<int>(r.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
   }
-  std::string out = plan_text(domain, r, *problem);
+  std::string out = args.explain ? explain_text(domain, r, *problem) : plan_text(domain, r, *problem);
   if (d.options.verbose) {
     out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
                        r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders);
@@ -135,6 +213,13 @@ void add_plan_commands(CLI::App& app, Driver& driver, int& exit_code) {
   pl->add_option("--problem", args->problem, "the problem to plan (needed when the files define several)");
   pl->add_option("--format", args->format, "text")->check(CLI::IsMember({"text"}));
   pl->callback([&driver, &exit_code, args] { exit_code = plan(driver, *args); });
+
+  auto why = std::make_shared<PlanArgs>();
+  why->explain = true;
+  CLI::App* ex = app.add_subcommand("explain", "why each step of the plan of a problem is there");
+  ex->add_option("FILE", why->files, ".aip files")->required();
+  ex->add_option("--problem", why->problem, "the problem to plan (needed when the files define several)");
+  ex->callback([&driver, &exit_code, why] { exit_code = plan(driver, *why); });
 }
 
 }  // namespace aip::cli

@@ -17,6 +17,7 @@ add_executable(aip-repl
   query_commands.cpp
   network_commands.cpp
   file_commands.cpp
+  plan_command.cpp
   line_editor.cpp
   report.cpp
   table.cpp

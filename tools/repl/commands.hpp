@@ -40,6 +40,7 @@ void run_why(Session& s, const Invocation& inv);
 void run_retract(Session& s, const Invocation& inv);
 void run_list(Session& s, const Invocation& inv);
 void run_load(Session& s, const Invocation& inv);
+void run_plan(Session& s, const Invocation& inv);
 void run_save(Session& s, const Invocation& inv);
 void run_dot(Session& s, const Invocation& inv);
 void run_show(Session& s, const Invocation& inv);

@@ -90,12 +90,7 @@ bool merge(Session& s, const temporal::ParsedNetwork& p, std::size_t& undecided)
 // node named TASK.LABEL, each link an assertion at its line.
 void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
   diag::DiagnosticEngine diags;
-  model::SemaOptions options;
-  options.include_dirs = s.options.include_dirs;
-  options.installed_root = s.options.data_root;
-  options.max_input_bytes = s.options.max_input_bytes;
-  options.temporal_limits = s.options.limits;
-  model::Model m = model::analyse({path.text}, s.sources().files(), diags, options);
+  model::Model m = model::analyse({path.text}, s.sources().files(), diags, s.sema_options());
   s.report().report(diags.diagnostics());
   if (diags.has_errors()) {
     s.report().note(inv.line, "nothing was loaded from '" + path.text + "'");

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "aip/model/sema.hpp"
 #include "aip/temporal/assertions.hpp"
 #include "line_editor.hpp"
 #include "report.hpp"
@@ -33,6 +34,16 @@ struct SessionOptions {
 class Session {
  public:
   SessionOptions options;
+
+  /// How `load FILE.aip` and `plan` analyse files: the session's -I, stdlib and limits.
+  [[nodiscard]] model::SemaOptions sema_options() const {
+    model::SemaOptions o;
+    o.include_dirs = options.include_dirs;
+    o.installed_root = options.data_root;
+    o.max_input_bytes = options.max_input_bytes;
+    o.temporal_limits = options.limits;
+    return o;
+  }
 
   Session(SessionOptions opts, std::ostream& out, std::ostream& err);
 

@@ -1,0 +1,223 @@
+// The planner on small worlds written for each behaviour, and on the shipped Space Station
+// problems: every plan it reports is checked again here by the independent checker.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "aip/planner/planner.hpp"
+#include "aip/temporal/composition.hpp"
+#include "planner/load.hpp"
+
+namespace aip::planner {
+namespace {
+
+using temporal::Base;
+using temporal::Relation;
+
+using testing::load_file;
+using testing::load_text;
+using testing::Loaded;
+
+struct Planned {
+  std::unique_ptr<Domain> domain;
+  World world;
+  PlanResult result;
+};
+
+Planned plan_problem(const Loaded& l, const std::string& problem) {
+  Planned p;
+  p.domain = std::make_unique<Domain>(l.model);
+  const model::Problem* pr = l.model.problem(problem);
+  EXPECT_NE(pr, nullptr) << problem;
+  if (!pr) return p;
+  p.world = make_world(*p.domain, *pr);
+  p.result = make_plan(*p.domain, p.world);
+  return p;
+}
+
+// The checker, run again on the reported plan with more samples than the planner uses.
+void expect_checked(const Planned& p) {
+  ASSERT_EQ(p.result.status, PlanResult::Status::found) << p.result.failure << p.result.limit;
+  EXPECT_TRUE(p.result.check.ok);
+  std::vector<GroundCondition> goals;
+  GroundPlan g = ground(*p.domain, p.result.plan, &goals);
+  CheckOptions many;
+  many.scenarios = 12;
+  many.orders = 8;
+  many.seed = 99;
+  CheckResult c = check_plan(*p.domain, p.world.initial, g, goals, many);
+  EXPECT_TRUE(c.ok) << c.failure;
+}
+
+std::vector<int> steps_called(const Plan& p, const std::string& name) {
+  std::vector<int> out;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const PlanStep& s = p.steps[i];
+    if ((s.primitive && s.primitive->name == name) || (s.task && s.task->name == name)) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+Relation rel(const Plan& p, int a, int b) {
+  return p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
+}
+
+bool within(Relation have, Relation allowed) { return (have & ~allowed).is_empty(); }
+
+const Relation before_or_meets = Relation(Base::before) | Base::meets;
+
+const Relation ends_no_earlier = temporal::relations_where([](int, int x2, int, int y2) { return x2 >= y2; });
+
+const char* const things = R"(
+primitive act(O? : thing)
+primitive use(O? : thing)
+primitive set-p(O? : thing)
+primitive set-q(O? : thing)
+primitive paint(O? : thing)
+characteristic thing {
+  done : bool = no
+  used : bool = no
+  p : bool = no
+  q : bool = no
+  clean : bool = yes
+  painted : bool = no
+  on act() { main-effects { self.done = yes } }
+  on use() { subgoals { self.done = yes }  main-effects { self.used = yes } }
+  on set-p() { main-effects { self.p = yes } }
+  on set-q() { main-effects { self.q = yes }  side-effects { self.p = no } }
+  on paint() { main-effects { self.painted = yes }  side-effects { Other?.clean = no } }
+}
+object a : thing
+object b : thing
+object c : thing
+)";
+
+TEST(Planner, IndependentGoalsStayUnordered) {
+  auto l = load_text(std::string(things) + "problem two { goal { a.used = yes  b.used = yes } }\n");
+  Planned p = plan_problem(*l, "two");
+  expect_checked(p);
+  const Plan& plan = p.result.plan;
+  std::vector<int> uses = steps_called(plan, "use"), acts = steps_called(plan, "act");
+  ASSERT_EQ(uses.size(), 2U);
+  ASSERT_EQ(acts.size(), 2U);
+  // Each use after its own act; the two pairs are not ordered against each other.
+  Relation r = rel(plan, uses[0], uses[1]);
+  EXPECT_TRUE(r.contains(Base::before) && r.contains(Base::after) && r.contains(Base::equal)) << temporal::to_string(r);
+}
+
+TEST(Planner, AClobbererIsOrderedBeforeTheStepWhoseEffectItWouldUndo) {
+  // set-q undoes p as a side effect: it must end before set-p ends.
+  auto l = load_text(std::string(things) + "problem pq { goal { a.p = yes  a.q = yes } }\n");
+  Planned p = plan_problem(*l, "pq");
+  expect_checked(p);
+  const Plan& plan = p.result.plan;
+  std::vector<int> sp = steps_called(plan, "set-p"), sq = steps_called(plan, "set-q");
+  ASSERT_EQ(sp.size(), 1U);
+  ASSERT_EQ(sq.size(), 1U);
+  const Relation ends_first = Relation(Base::before) | Base::meets | Base::overlaps | Base::starts | Base::during;
+  EXPECT_TRUE(within(rel(plan, sq[0], sp[0]), ends_first)) << temporal::to_string(rel(plan, sq[0], sp[0]));
+  EXPECT_TRUE(std::any_of(plan.resolutions.begin(), plan.resolutions.end(),
+                          [](const Resolution& r) { return r.kind == Resolution::Kind::demotion; }));
+}
+
+TEST(Planner, APossibleClobbererIsSeparatedFromTheProtectedObject) {
+  // paint makes some Other? unclean; a.clean must stay: Other? is kept apart from a.
+  auto l = load_text(std::string(things) + "problem paint-b { goal { a.clean = yes  b.painted = yes } }\n");
+  Planned p = plan_problem(*l, "paint-b");
+  expect_checked(p);
+  const Plan& plan = p.result.plan;
+  EXPECT_TRUE(std::any_of(plan.resolutions.begin(), plan.resolutions.end(),
+                          [](const Resolution& r) { return r.kind == Resolution::Kind::separation; }));
+  std::vector<int> paints = steps_called(plan, "paint");
+  ASSERT_EQ(paints.size(), 1U);
+  const PlanStep& s = plan.steps[static_cast<std::size_t>(paints[0])];
+  ASSERT_EQ(s.effects.size(), 2U);
+  for (const Effect& e : s.effects) {
+    if (p.domain->symbols.name(e.fluent.attr) == "clean") {
+      EXPECT_NE(to_string(*p.domain, plan, e.fluent.args[0]), "a");
+    }
+  }
+}
+
+TEST(Planner, AGoalNothingCanGiveFailsAndSaysWhich) {
+  auto l = load_text(std::string(things) + "problem never { goal { a.used = yes  b.done = no  c.painted = no  a.clean = no } }\n");
+  Planned p = plan_problem(*l, "never");
+  EXPECT_EQ(p.result.status, PlanResult::Status::no_plan);
+  EXPECT_NE(p.result.failure.find("a.clean = no for goal"), std::string::npos) << p.result.failure;
+}
+
+TEST(Planner, TheNodeLimitStopsTheSearchWithUnknown) {
+  auto l = load_file("examples/replace-pcb.aip");
+  Domain d(l->model);
+  World w = make_world(d, *l->model.problem("replace-board-7"));
+  PlannerLimits limits;
+  limits.max_nodes = 5;
+  PlanResult r = make_plan(d, w, limits);
+  EXPECT_EQ(r.status, PlanResult::Status::limit);
+  EXPECT_NE(r.limit.find("search-node limit (5)"), std::string::npos) << r.limit;
+}
+
+TEST(Planner, ReplacingABoardInAPoweredRackPowersItOffFirstAndOnAfter) {
+  auto l = load_file("examples/replace-pcb.aip");
+  for (const char* problem : {"replace-board-7", "replace-board-7-by-task", "replace-boards-2-and-7"}) {
+    SCOPED_TRACE(problem);
+    Planned p = plan_problem(*l, problem);
+    expect_checked(p);
+    const Plan& plan = p.result.plan;
+    std::vector<int> off = steps_called(plan, "rotate-ccw"), on = steps_called(plan, "rotate-cw");
+    std::vector<int> pulls = steps_called(plan, "pull"), pushes = steps_called(plan, "push");
+    ASSERT_FALSE(off.empty());
+    ASSERT_FALSE(on.empty());
+    ASSERT_FALSE(pulls.empty());
+    // Some power-off ends before each pull and push starts; some power-on ends no earlier than
+    // each push ends (a primitive's conditions hold while it runs).
+    for (int x : pulls) {
+      EXPECT_TRUE(std::any_of(off.begin(), off.end(), [&](int o) { return within(rel(plan, o, x), before_or_meets); }));
+    }
+    for (int x : pushes) {
+      EXPECT_TRUE(std::any_of(on.begin(), on.end(), [&](int o) { return within(rel(plan, o, x), ends_no_earlier); }));
+    }
+  }
+}
+
+TEST(Planner, ThePerformedTaskIsTheRootOfTheHierarchy) {
+  auto l = load_file("examples/replace-pcb.aip");
+  Planned p = plan_problem(*l, "replace-board-7-by-task");
+  expect_checked(p);
+  const Plan& plan = p.result.plan;
+  ASSERT_GT(plan.steps.size(), 2U);
+  EXPECT_EQ(plan.steps[2].task, l->model.task("replace-board"));
+  EXPECT_EQ(call_text(*p.domain, plan, plan.steps[2]), "replace-board(board-7)");
+  // Its leaves are primitives, each under a chain of parents back to it.
+  for (std::size_t i = 3; i < plan.steps.size(); ++i) {
+    int s = static_cast<int>(i);
+    while (plan.steps[static_cast<std::size_t>(s)].parent >= 0) s = plan.steps[static_cast<std::size_t>(s)].parent;
+    if (s != 2) {
+      EXPECT_GE(plan.steps[static_cast<std::size_t>(s)].reason, 0)
+          << plan.steps[i].name << " is neither under the task nor inserted for a reason";
+    }
+  }
+  // A new board may be fetched while the old one is removed (the paper's replace pump).
+  std::vector<int> fetch = steps_called(plan, "fetch-new"), remove = steps_called(plan, "remove");
+  ASSERT_EQ(fetch.size(), 1U);
+  ASSERT_EQ(remove.size(), 1U);
+  EXPECT_FALSE(within(rel(plan, fetch[0], remove[0]), before_or_meets));
+  EXPECT_FALSE(within(rel(plan, remove[0], fetch[0]), before_or_meets));
+}
+
+TEST(Planner, TheShippedProblemsPlanAndCheck) {
+  for (const auto& [file, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"examples/replace-pump.aip", "replace-pump-27"},
+           {"examples/replace-pump.aip", "replace-pump-27-by-task"},
+           {"examples/swap-oru.aip", "swap-mbsu-1"},
+           {"examples/swap-oru.aip", "swap-mbsu-1-by-task"},
+           {"examples/change-filter.aip", "change-bfe-3-by-task"},
+           {"examples/replace-pcb.aip", "replace-board-7-rack-off"}}) {
+    SCOPED_TRACE(file + " " + problem);
+    auto l = load_file(file);
+    expect_checked(plan_problem(*l, problem));
+  }
+}
+
+}  // namespace
+}  // namespace aip::planner

@@ -1,0 +1,59 @@
+// `plan FILE.aip PROBLEM`: plans a problem and loads the plan's network, its steps as nodes.
+#include "aip/model/sema.hpp"
+#include "aip/planner/planner.hpp"
+#include "commands.hpp"
+
+namespace aip::repl {
+
+void run_plan(Session& s, const Invocation& inv) {
+  if (!expect_args(s, inv, 2, 2)) return;
+  const Word& path = inv.args[0];
+  const Word& name = inv.args[1];
+  diag::DiagnosticEngine diags;
+  model::Model m = model::analyse({path.text}, s.sources().files(), diags, s.sema_options());
+  s.report().report(diags.diagnostics());
+  if (diags.has_errors()) {
+    s.report().note(inv.line, "nothing was planned: '" + path.text + "' has errors");
+    return;
+  }
+  const model::Problem* problem = m.problem(name.text);
+  if (!problem) {
+    s.report().error(name.range, "'" + path.text + "' has no problem named '" + name.text + "'");
+    return;
+  }
+  planner::Domain domain(m);
+  planner::World world = planner::make_world(domain, *problem);
+  planner::PlannerLimits limits;
+  limits.timeout = s.options.limits.timeout;
+  planner::PlanResult r = planner::make_plan(domain, world, limits);
+  if (r.status != planner::PlanResult::Status::found) {
+    s.report().error(name.range, "no plan for '" + name.text + "': " + (r.limit.empty() ? r.failure : r.limit));
+    return;
+  }
+  // The plan's relations between its steps (the initial state and the goal left out) become
+  // assertions, so that every query answers from the plan's own network.
+  const planner::Plan& p = r.plan;
+  temporal::AssertionNetwork merged = s.network();
+  std::vector<temporal::NodeId> id(p.steps.size());
+  for (std::size_t i = 2; i < p.steps.size(); ++i) id[i] = merged.node(p.steps[i].name);
+  std::size_t relations = 0;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.steps.size(); ++j) {
+      temporal::Relation rel = p.network.get(static_cast<temporal::NodeId>(i), static_cast<temporal::NodeId>(j));
+      if (rel.is_universal()) continue;
+      temporal::AssertionNetwork::AddResult a = merged.add(id[i], id[j], rel);
+      if (!a.accepted) {
+        s.report().error(name.range, "the plan's network conflicts with the assertions already made; nothing was added");
+        return;
+      }
+      ++relations;
+    }
+  }
+  s.replace_network(std::move(merged));
+  s.out() << "planned '" << name.text << "': " << p.steps.size() - 2 << " steps, " << relations
+          << " relations between them; query steps by name:";
+  for (std::size_t i = 2; i < p.steps.size(); ++i) s.out() << ' ' << p.steps[i].name;
+  s.out() << '\n';
+}
+
+}  // namespace aip::repl
