@@ -11,3 +11,5 @@ cmake --build "$build" -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600
+# The .aip front end under libFuzzer, briefly, from the seeds alone (docs/fuzzing.md).
+AIP_FUZZ_FRESH=1 AIP_FUZZ_BUILD_DIR="$build-fuzz" scripts/fuzz.sh "${AIP_FUZZ_SECONDS:-60}"
