@@ -1,8 +1,12 @@
 // aipc plan: the agent-independent plan of one problem.
 #include "plan_commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
 
 #include <fmt/format.h>
 
@@ -149,6 +153,131 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
   return out;
 }
 
+// Where a step's task or primitive is declared, as `file:line:col`.
+std::string declared_at(const Driver& d, const planner::PlanStep& s) {
+  const diag::SourceRange where = s.task ? s.task->where : s.primitive ? s.primitive->where : diag::SourceRange{};
+  if (!where.valid() || where.file >= d.sources.size()) return {};
+  const diag::SourceFile& f = d.sources.file(where.file);
+  const diag::LineCol at = f.position(where.begin);
+  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
+}
+
+// The plan for programs: every step (with its parent, bindings and where its task is declared),
+// every active causal link, every relation between two steps that is not universal, and how
+// each threat was resolved.
+std::string plan_json(const Driver& drv, const planner::Domain& d, const planner::PlanResult& r,
+                      const model::Problem& problem) {
+  const planner::Plan& p = r.plan;
+  nlohmann::ordered_json j;
+  j["problem"] = problem.name;
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const planner::PlanStep& st = p.steps[i];
+    nlohmann::ordered_json s;
+    s["name"] = st.name;
+    s["kind"] = st.task ? "task" : "primitive";
+    s["call"] = planner::call_text(d, p, st);
+    s["label"] = st.label;
+    s["parent"] = st.parent >= 0 ? nlohmann::ordered_json(p.steps[static_cast<std::size_t>(st.parent)].name) : nullptr;
+    nlohmann::ordered_json args = nlohmann::ordered_json::array();
+    for (const planner::Term& t : st.args) args.push_back(planner::to_string(d, p, t));
+    s["args"] = std::move(args);
+    s["declared"] = declared_at(drv, st);
+    steps.push_back(std::move(s));
+  }
+  j["steps"] = std::move(steps);
+  nlohmann::ordered_json links = nlohmann::ordered_json::array();
+  for (const planner::CausalLink& k : p.links) {
+    if (!k.active) continue;
+    links.push_back({{"producer", p.steps[static_cast<std::size_t>(k.producer)].name},
+                     {"consumer", p.steps[static_cast<std::size_t>(k.consumer)].name},
+                     {"condition", planner::to_string(d, p, k.condition)}});
+  }
+  j["links"] = std::move(links);
+  nlohmann::ordered_json rel = nlohmann::ordered_json::array();
+  for (std::size_t a = 2; a < p.steps.size(); ++a) {
+    for (std::size_t b = a + 1; b < p.steps.size(); ++b) {
+      temporal::Relation x = p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
+      if (x.is_universal()) continue;
+      rel.push_back({{"from", p.steps[a].name}, {"to", p.steps[b].name}, {"relation", temporal::to_string(x)}});
+    }
+  }
+  j["relations"] = std::move(rel);
+  nlohmann::ordered_json res = nlohmann::ordered_json::array();
+  for (const planner::Resolution& x : p.resolutions) {
+    const planner::CausalLink& k = p.links[static_cast<std::size_t>(x.link)];
+    res.push_back({{"kind", std::string(planner::to_string(x.kind))},
+                   {"threat", p.steps[static_cast<std::size_t>(x.threat)].name},
+                   {"producer", p.steps[static_cast<std::size_t>(k.producer)].name},
+                   {"consumer", p.steps[static_cast<std::size_t>(k.consumer)].name},
+                   {"condition", planner::to_string(d, p, k.condition)}});
+  }
+  j["resolutions"] = std::move(res);
+  return j.dump(2) + "\n";
+}
+
+// The hierarchical network for Graphviz: a cluster per higher-level step, a box per primitive,
+// and the orders between primitives ([<, m] and narrower) without those implied by others.
+std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
+  const planner::Plan& p = r.plan;
+  auto quoted = [](const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  };
+  std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  node [shape=box];\n", quoted("plan " + problem.name));
+  std::vector<std::vector<int>> children(p.steps.size());
+  std::vector<int> top;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const int parent = p.steps[i].parent;
+    (parent < 0 ? top : children[static_cast<std::size_t>(parent)]).push_back(static_cast<int>(i));
+  }
+  // An explicit stack: (step, depth, opened); a cluster is closed when popped the second time.
+  std::vector<std::tuple<int, int, bool>> stack;
+  for (auto it = top.rbegin(); it != top.rend(); ++it) stack.emplace_back(*it, 1, false);
+  while (!stack.empty()) {
+    auto [s, depth, opened] = stack.back();
+    stack.pop_back();
+    const planner::PlanStep& st = p.steps[static_cast<std::size_t>(s)];
+    const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+    if (opened) {
+      out += indent + "}\n";
+      continue;
+    }
+    // Two lines, each part escaped on its own so that the `\n` between them stays a line break.
+    const std::string name = quoted(st.name), call = quoted(planner::call_text(d, p, st));
+    const std::string text = name.substr(0, name.size() - 1) + "\\n" + call.substr(1);
+    if (st.primitive) {
+      out += fmt::format("{}{} [label={}];\n", indent, name, text);
+      continue;
+    }
+    out += fmt::format("{}subgraph {} {{\n{}  label={};\n", indent, quoted("cluster_" + st.name), indent, text);
+    stack.emplace_back(s, depth, true);
+    const auto& kids = children[static_cast<std::size_t>(s)];
+    for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.emplace_back(*it, depth + 1, false);
+  }
+  const temporal::Relation before = temporal::Relation(temporal::Base::before) | temporal::Base::meets;
+  std::vector<int> leaves;
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    if (p.steps[i].primitive) leaves.push_back(static_cast<int>(i));
+  }
+  auto rel = [&](int a, int b) { return p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)); };
+  auto precedes = [&](int a, int b) { return a != b && (rel(a, b) & ~before).is_empty(); };
+  for (int a : leaves) {
+    for (int b : leaves) {
+      if (!precedes(a, b)) continue;
+      const bool implied = std::any_of(leaves.begin(), leaves.end(), [&](int k) { return precedes(a, k) && precedes(k, b); });
+      if (implied) continue;
+      out += fmt::format("  {} -> {} [label={}];\n", quoted(p.steps[static_cast<std::size_t>(a)].name),
+                         quoted(p.steps[static_cast<std::size_t>(b)].name), quoted(temporal::to_string(rel(a, b))));
+    }
+  }
+  return out + "}\n";
+}
+
 int plan(Driver& d, const PlanArgs& args) {
   model::Model m = model::analyse(args.files, d.sources, d.diags, d.sema_options());
   if (d.failed_to_load() || d.diags.has_errors()) {
@@ -194,7 +323,10 @@ int plan(Driver& d, const PlanArgs& args) {
     if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(domain, r, *problem)).c_str(), stderr);
     return static_cast<int>(r.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
   }
-  std::string out = args.explain ? explain_text(domain, r, *problem) : plan_text(domain, r, *problem);
+  std::string out = args.explain            ? explain_text(domain, r, *problem)
+                    : args.format == "json" ? plan_json(d, domain, r, *problem)
+                    : args.format == "dot"  ? plan_dot(domain, r, *problem)
+                                            : plan_text(domain, r, *problem);
   if (d.options.verbose) {
     out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
                        r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders);
@@ -211,7 +343,8 @@ void add_plan_commands(CLI::App& app, Driver& driver, int& exit_code) {
   CLI::App* pl = app.add_subcommand("plan", "the agent-independent plan of a problem");
   pl->add_option("FILE", args->files, ".aip files")->required();
   pl->add_option("--problem", args->problem, "the problem to plan (needed when the files define several)");
-  pl->add_option("--format", args->format, "text")->check(CLI::IsMember({"text"}));
+  pl->add_option("--format", args->format, "text, json or dot (Graphviz: a cluster per higher-level task)")
+      ->check(CLI::IsMember({"text", "json", "dot"}));
   pl->callback([&driver, &exit_code, args] { exit_code = plan(driver, *args); });
 
   auto why = std::make_shared<PlanArgs>();
