@@ -764,7 +764,9 @@ class Search {
         }
       }
     }
-    if (n > 0 || cap <= 1000) return n;
+    if (n > 0) return n;
+    if (!written_.count(l.fluent.attr)) return 0;  // no action writes it: a dead end, taken at once
+    if (cap <= 1000) return cap;                   // an insertion at best: no better than what is found
     if (!o.precondition) {
       for (const Operator* op : operators_for(l.fluent.attr)) {
         for (const auto& [node, eff] : op->mains) {
@@ -877,6 +879,10 @@ class Search {
             if (!o.done) best_open_.push_back(describe(o, best_));
           }
           nearest_failure_.clear();
+        }
+        if (trace_ && fr.choices.empty()) {
+          const std::string what = f.kind == Flaw::Kind::open ? describe(open_[f.index], snapshot()) : "a threat";
+          std::fprintf(stderr, "%*sdead end: nothing achieves %s\n", static_cast<int>(stack.size() + 1), "", what.c_str());
         }
         if (fr.choices.empty() && f.kind == Flaw::Kind::open && nearest_failure_.empty()) {
           const Open& o = open_[f.index];

@@ -211,7 +211,7 @@ TEST(Planner, TheShippedProblemsPlanAndCheck) {
            {"examples/replace-pump.aip", "replace-pump-27-by-task"},
            {"examples/swap-oru.aip", "swap-mbsu-1"},
            {"examples/swap-oru.aip", "swap-mbsu-1-by-task"},
-           {"examples/change-filter.aip", "change-bfe-3-by-task"},
+           {"examples/change-filter.aip", "change-bfe-3"},
            {"examples/replace-pcb.aip", "replace-board-7-rack-off"}}) {
     SCOPED_TRACE(file + " " + problem);
     auto l = load_file(file);
