@@ -846,6 +846,26 @@ class Search {
     return false;
   }
 
+  // Keeps the plan as it stands as the nearest partial plan, `f` the flaw it is stuck on.
+  void remember_nearest(const Flaw& f) {
+    best_ = snapshot();
+    best_open_.clear();
+    for (const Open& o : open_) {
+      if (!o.done) best_open_.push_back(describe(o, best_));
+    }
+    if (f.kind == Flaw::Kind::open) {
+      const Open& o = open_[f.index];
+      nearest_failure_ = fmt::format("no step can achieve {}{}", describe(o, best_),
+                                     o.precondition ? " (a precondition: it must already hold)" : "");
+    } else if (f.kind == Flaw::Kind::threat) {
+      const Threat& t = threats_[f.index];
+      nearest_failure_ = fmt::format("{} could defeat {} and no resolution holds", steps_[static_cast<std::size_t>(t.step)].name,
+                                     to_string(d_, best_, links_[static_cast<std::size_t>(t.link)].condition));
+    } else {
+      nearest_failure_.clear();
+    }
+  }
+
   PlanResult::Status search(PlanResult& out) {
     if (!perform_ok_) {
       out.failure = failure_;
@@ -858,7 +878,8 @@ class Search {
       std::string why;
       if (out_of_limits(why)) {
         out.limit = why;
-        out.plan = best_.steps.empty() ? snapshot() : best_;
+        if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(select());
+        out.plan = best_;
         out.failure = nearest_failure_;
         return PlanResult::Status::limit;
       }
@@ -870,24 +891,15 @@ class Search {
       }
       if (descend) {
         Frame fr{mark(), f, f.kind == Flaw::Kind::open ? alternatives_open(f.index) : alternatives_threat(threats_[f.index]), 0};
-        // The nearest partial plan: the deepest one, with the most refinements committed.
-        if (stack.size() >= best_depth) {
-          best_depth = stack.size() + 1;
-          best_ = snapshot();
-          best_open_.clear();
-          for (const Open& o : open_) {
-            if (!o.done) best_open_.push_back(describe(o, best_));
-          }
-          nearest_failure_.clear();
-        }
         if (trace_ && fr.choices.empty()) {
           const std::string what = f.kind == Flaw::Kind::open ? describe(open_[f.index], snapshot()) : "a threat";
           std::fprintf(stderr, "%*sdead end: nothing achieves %s\n", static_cast<int>(stack.size() + 1), "", what.c_str());
         }
-        if (fr.choices.empty() && f.kind == Flaw::Kind::open && nearest_failure_.empty()) {
-          const Open& o = open_[f.index];
-          nearest_failure_ = fmt::format("no step can achieve {}{}", describe(o, snapshot()),
-                                         o.precondition ? " (a precondition: it must already hold)" : "");
+        // The nearest partial plan is the deepest dead end. It is copied only there: a copy at
+        // every deeper node would cost as much as the search.
+        if (fr.choices.empty() && stack.size() + 1 > best_depth) {
+          best_depth = stack.size() + 1;
+          remember_nearest(f);
         }
         stack.push_back(std::move(fr));
       }
