@@ -14,6 +14,7 @@
 
 #include "aip/diag/diagnostic.hpp"
 #include "aip/model/sema.hpp"
+#include "model/analysed.hpp"
 
 namespace aip::model {
 namespace {
@@ -21,59 +22,7 @@ namespace {
 using diag::DiagId;
 using Names = std::vector<std::string>;
 
-struct Analysed {
-  diag::SourceManager sources;
-  diag::DiagnosticEngine diags{1000};
-  Model model;
-
-  explicit Analysed(const std::string& text) : model(analyse_text("test.aip", text, sources, diags)) {}
-
-  [[nodiscard]] std::vector<std::string> ids() const {
-    std::vector<std::string> out;
-    for (const diag::Diagnostic& d : diags.diagnostics()) out.emplace_back(diag::info(d.id).name);
-    return out;
-  }
-  [[nodiscard]] std::string messages() const {
-    std::string out;
-    for (const diag::Diagnostic& d : diags.diagnostics()) {
-      out += where(d.range) + ": " + d.message + "\n";
-      for (const diag::Note& n : d.notes) out += "  " + where(n.range) + ": note: " + n.message + "\n";
-    }
-    return out;
-  }
-  [[nodiscard]] std::string where(diag::SourceRange r) const {
-    if (!r.valid()) return "-";
-    diag::LineCol p = sources.position(r);
-    return std::to_string(p.line) + ":" + std::to_string(p.column);
-  }
-  [[nodiscard]] std::string_view text(diag::SourceRange r) const {
-    if (!r.valid()) return "<no range>";
-    return std::string_view(sources.file(r.file).text()).substr(r.begin, r.end - r.begin);
-  }
-  [[nodiscard]] const diag::Diagnostic& only() const {
-    EXPECT_EQ(diags.diagnostics().size(), 1U) << messages();
-    if (diags.diagnostics().empty()) throw std::logic_error("no diagnostic");
-    return diags.diagnostics().front();
-  }
-  [[nodiscard]] const Characteristic& characteristic(std::string_view name) const {
-    const Characteristic* c = model.characteristic(name);
-    if (!c) throw std::logic_error("no characteristic " + std::string(name));
-    return *c;
-  }
-  [[nodiscard]] Names linearization(std::string_view name) const {
-    Names out;
-    for (const Characteristic* c : characteristic(name).linearization) out.push_back(c->name);
-    return out;
-  }
-  [[nodiscard]] Names instance_linearization(std::string_view name) const {
-    Names out;
-    for (const Characteristic* c : model.instance(name)->linearization) out.push_back(c->name);
-    return out;
-  }
-  [[nodiscard]] const Value& value(std::string_view object, const std::string& property) const {
-    return model.instance(object)->values.at(property);
-  }
-};
+using testing::Analysed;
 
 // --- C3 on the classic examples ------------------------------------------------------------------------
 

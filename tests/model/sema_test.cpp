@@ -18,6 +18,7 @@
 #include "aip/diag/diagnostic.hpp"
 #include "aip/model/sema.hpp"
 #include "aip/temporal/relation.hpp"
+#include "model/analysed.hpp"
 
 namespace aip::model {
 namespace {
@@ -25,62 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using diag::DiagId;
 
-/// One text (or set of files) analysed, with its sources and diagnostics kept for inspection.
-struct Analysed {
-  diag::SourceManager sources;
-  diag::DiagnosticEngine diags{1000};
-  Model model;
-
-  explicit Analysed(const std::string& text, const SemaOptions& options = {})
-      : model(analyse_text("test.aip", text, sources, diags, options)) {}
-  Analysed(const std::vector<std::string>& files, const SemaOptions& options)
-      : model(analyse(files, sources, diags, options)) {}
-
-  /// The ids of the diagnostics, in the order reported.
-  [[nodiscard]] std::vector<std::string> ids() const {
-    std::vector<std::string> out;
-    for (const diag::Diagnostic& d : diags.diagnostics()) out.emplace_back(diag::info(d.id).name);
-    return out;
-  }
-  /// `line:col: message`, with notes indented: what a failing expectation prints.
-  [[nodiscard]] std::string messages() const {
-    std::string out;
-    for (const diag::Diagnostic& d : diags.diagnostics()) {
-      out += where(d.range) + ": " + d.message + "\n";
-      for (const diag::Note& n : d.notes) out += "  " + where(n.range) + ": note: " + n.message + "\n";
-    }
-    return out;
-  }
-  [[nodiscard]] std::string where(diag::SourceRange r) const {
-    if (!r.valid()) return "-";
-    diag::LineCol p = sources.position(r);
-    return std::to_string(p.line) + ":" + std::to_string(p.column);
-  }
-  /// The text a range covers.
-  [[nodiscard]] std::string_view text(diag::SourceRange r) const {
-    if (!r.valid()) return "<no range>";
-    return std::string_view(sources.file(r.file).text()).substr(r.begin, r.end - r.begin);
-  }
-  /// The one diagnostic reported; fails the test if there is not exactly one.
-  [[nodiscard]] const diag::Diagnostic& only() const {
-    EXPECT_EQ(diags.diagnostics().size(), 1U) << messages();
-    if (diags.diagnostics().empty()) throw std::logic_error("no diagnostic");
-    return diags.diagnostics().front();
-  }
-  [[nodiscard]] const Instance& instance(std::string_view name) const {
-    const Instance* i = model.instance(name);
-    if (!i) throw std::logic_error("no instance " + std::string(name));
-    return *i;
-  }
-  [[nodiscard]] const Task& task(std::string_view name) const {
-    const Task* t = model.task(name);
-    if (!t) throw std::logic_error("no task " + std::string(name));
-    return *t;
-  }
-  [[nodiscard]] const Value& value(std::string_view object, const std::string& property) const {
-    return instance(object).values.at(property);
-  }
-};
+using testing::Analysed;
 
 using Ids = std::vector<std::string>;
 
