@@ -13,25 +13,8 @@ case "$seconds" in
 esac
 build=${AIP_FUZZ_BUILD_DIR:-build-fuzz}
 
-# The compiler and libFuzzer's runtime, installed like scripts/install-deps.sh does.
-packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
-    missing+=("$p")
-  fi
-done
-if [ "${#missing[@]}" -ne 0 ]; then
-  echo "fuzz: installing ${missing[*]}" >&2
-  if [ "$(id -u)" -ne 0 ]; then
-    echo "fuzz: missing packages need root: run as root, or: sudo apt-get install ${missing[*]}" >&2
-    exit 1
-  fi
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-scripts/install-deps.sh  # Boost, fmt, GoogleTest: what the rest of the build needs
+# The compiler and libFuzzer's runtime, with what the rest of the build needs.
+scripts/install-deps.sh clang-14 libclang-rt-14-dev
 
 cxx=$(command -v clang++ || command -v clang++-14)
 cc=$(command -v clang || command -v clang-14)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that aip builds and tests with, only those that are missing.
 # Idempotent; costs one dpkg query when everything is already present.
+# Usage: scripts/install-deps.sh [PACKAGE...]   (extra packages a script needs, e.g. the fuzzer's)
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev            # unit tests
   libbenchmark-dev                     # benchmarks
   graphviz                             # renders the DOT output in tests
+  "$@"                                 # what the caller needs besides
 )
 
 missing=()
