@@ -13,6 +13,7 @@
 #include "aip/model/sema.hpp"
 #include "aip/planner/planner.hpp"
 #include "aip/support/suggest.hpp"
+#include "aip/temporal/dot.hpp"
 
 namespace aip::cli {
 
@@ -25,7 +26,19 @@ struct PlanArgs {
   bool explain = false;
 };
 
-std::string relation_text(temporal::Relation r) { return temporal::to_string(r); }
+// The plan's hierarchy: the top steps (those of no higher-level step) and each step's subtasks,
+// in plan order. Steps 0 and 1 (the initial state and the goal) are in neither.
+struct Hierarchy {
+  std::vector<int> top;
+  std::vector<std::vector<int>> children;
+
+  explicit Hierarchy(const planner::Plan& p) : children(p.steps.size()) {
+    for (std::size_t i = 2; i < p.steps.size(); ++i) {
+      const int parent = p.steps[i].parent;
+      (parent < 0 ? top : children[static_cast<std::size_t>(parent)]).push_back(static_cast<int>(i));
+    }
+  }
+};
 
 // The hierarchy, each step under its parent, then the relations between siblings.
 std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
@@ -39,19 +52,15 @@ std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, co
                      }),
                      p.resolutions.size());
   for (const std::string& o : r.open_conditions) out += "  open: " + o + "\n";
-  std::vector<std::vector<int>> children(p.steps.size());
-  std::vector<int> top;
-  for (std::size_t i = 2; i < p.steps.size(); ++i) {
-    const int parent = p.steps[i].parent;
-    if (parent < 0) top.push_back(static_cast<int>(i));
-    else children[static_cast<std::size_t>(parent)].push_back(static_cast<int>(i));
-  }
+  const Hierarchy h(p);
+  const std::vector<int>& top = h.top;
+  const std::vector<std::vector<int>>& children = h.children;
   auto siblings = [&](const std::vector<int>& group, const std::string& indent) {
     for (std::size_t a = 0; a < group.size(); ++a) {
       for (std::size_t b = a + 1; b < group.size(); ++b) {
         temporal::Relation rel = p.network.get(static_cast<temporal::NodeId>(group[a]), static_cast<temporal::NodeId>(group[b]));
         if (rel.is_universal()) continue;
-        out += fmt::format("{}{} {} {}\n", indent, p.steps[static_cast<std::size_t>(group[a])].name, relation_text(rel),
+        out += fmt::format("{}{} {} {}\n", indent, p.steps[static_cast<std::size_t>(group[a])].name, temporal::to_string(rel),
                            p.steps[static_cast<std::size_t>(group[b])].name);
       }
     }
@@ -220,21 +229,12 @@ std::string plan_json(const Driver& drv, const planner::Domain& d, const planner
 // and the orders between primitives ([<, m] and narrower) without those implied by others.
 std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
   const planner::Plan& p = r.plan;
-  auto quoted = [](const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  };
-  std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  node [shape=box];\n", quoted("plan " + problem.name));
-  std::vector<std::vector<int>> children(p.steps.size());
-  std::vector<int> top;
-  for (std::size_t i = 2; i < p.steps.size(); ++i) {
-    const int parent = p.steps[i].parent;
-    (parent < 0 ? top : children[static_cast<std::size_t>(parent)]).push_back(static_cast<int>(i));
-  }
+  using temporal::dot_id;
+  using temporal::dot_label;
+  std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  node [shape=box];\n", dot_id("plan " + problem.name));
+  const Hierarchy h(p);
+  const std::vector<int>& top = h.top;
+  const std::vector<std::vector<int>>& children = h.children;
   // An explicit stack: (step, depth, opened); a cluster is closed when popped the second time.
   std::vector<std::tuple<int, int, bool>> stack;
   for (auto it = top.rbegin(); it != top.rend(); ++it) stack.emplace_back(*it, 1, false);
@@ -247,14 +247,12 @@ std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, con
       out += indent + "}\n";
       continue;
     }
-    // Two lines, each part escaped on its own so that the `\n` between them stays a line break.
-    const std::string name = quoted(st.name), call = quoted(planner::call_text(d, p, st));
-    const std::string text = name.substr(0, name.size() - 1) + "\\n" + call.substr(1);
+    const std::string text = dot_label(st.name + "\n" + planner::call_text(d, p, st));
     if (st.primitive) {
-      out += fmt::format("{}{} [label={}];\n", indent, name, text);
+      out += fmt::format("{}{} [label={}];\n", indent, dot_id(st.name), text);
       continue;
     }
-    out += fmt::format("{}subgraph {} {{\n{}  label={};\n", indent, quoted("cluster_" + st.name), indent, text);
+    out += fmt::format("{}subgraph {} {{\n{}  label={};\n", indent, dot_id("cluster_" + st.name), indent, text);
     stack.emplace_back(s, depth, true);
     const auto& kids = children[static_cast<std::size_t>(s)];
     for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.emplace_back(*it, depth + 1, false);
@@ -271,8 +269,8 @@ std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, con
       if (!precedes(a, b)) continue;
       const bool implied = std::any_of(leaves.begin(), leaves.end(), [&](int k) { return precedes(a, k) && precedes(k, b); });
       if (implied) continue;
-      out += fmt::format("  {} -> {} [label={}];\n", quoted(p.steps[static_cast<std::size_t>(a)].name),
-                         quoted(p.steps[static_cast<std::size_t>(b)].name), quoted(temporal::to_string(rel(a, b))));
+      out += fmt::format("  {} -> {} [label={}];\n", dot_id(p.steps[static_cast<std::size_t>(a)].name),
+                         dot_id(p.steps[static_cast<std::size_t>(b)].name), dot_label(temporal::to_string(rel(a, b))));
     }
   }
   return out + "}\n";
