@@ -155,9 +155,7 @@ class Executor {
 
   bool holds(const GroundCondition& c, const State& state) const {
     std::optional<ConstId> have = c.binding ? std::optional<ConstId>(c.lhs) : state.get(c.fluent);
-    if (!have) return false;
-    if (*have == c.value) return c.op == Op::eq || c.op == Op::le || c.op == Op::ge;
-    return satisfies(d_.constants.value(*have), c.op, d_.constants.value(c.value));
+    return have && satisfies(d_.constants, *have, c.op, c.value);
   }
 
   std::uint32_t find(std::uint32_t p) {

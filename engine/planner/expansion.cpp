@@ -52,6 +52,11 @@ using Names = std::map<std::string, Term>;
 
 bool unifiable(const Term& a, const Term& b) { return a.is_var() || b.is_var() || a == b; }
 
+// The same condition, wherever it was written.
+bool same_condition(const Literal& a, const Literal& b) {
+  return a.binding == b.binding && a.fluent == b.fluent && a.op == b.op && a.value == b.value;
+}
+
 // Two fluents that some binding of their variables makes one.
 bool may_alias(const Fluent& a, const Fluent& b) {
   if (a.attr != b.attr || a.args.size() != b.args.size()) return false;
@@ -319,11 +324,8 @@ class Expander {
     into.push_back(Effect{std::move(f), v, main, &c});
   }
 
-  static bool same(const Literal& a, const Literal& b) {
-    return a.binding == b.binding && a.fluent == b.fluent && a.op == b.op && a.value == b.value;
-  }
   static void add_unique(std::vector<Literal>& v, Literal l) {
-    if (std::none_of(v.begin(), v.end(), [&](const Literal& x) { return same(x, l); })) v.push_back(std::move(l));
+    if (std::none_of(v.begin(), v.end(), [&](const Literal& x) { return same_condition(x, l); })) v.push_back(std::move(l));
   }
 
   // The one network of the hierarchy: each child within its parent, siblings as the task's
@@ -488,9 +490,9 @@ namespace {
 // The effect gives the literal's fluent a value that satisfies it under every binding.
 bool establishes(const Domain& d, const Effect& e, const Literal& l) {
   if (!(e.fluent == l.fluent)) return false;
-  if (e.value == l.value) return l.op == Op::eq || l.op == Op::le || l.op == Op::ge;
+  if (e.value == l.value) return l.op == Op::eq || l.op == Op::le || l.op == Op::ge;  // one term, maybe a variable
   if (e.value.is_var() || l.value.is_var()) return false;
-  return satisfies(d.constants.value(e.value.id), l.op, d.constants.value(l.value.id));
+  return satisfies(d.constants, e.value.id, l.op, l.value.id);
 }
 
 }  // namespace
@@ -532,11 +534,8 @@ Abstraction abstract(const Domain& d, const Expansion& e) {
     }
     return false;
   };
-  auto same = [](const Literal& a, const Literal& b) {
-    return a.binding == b.binding && a.fluent == b.fluent && a.op == b.op && a.value == b.value;
-  };
   auto keep = [&](std::vector<Literal>& into, std::vector<std::string>& from, const Literal& l, int n) {
-    if (std::any_of(into.begin(), into.end(), [&](const Literal& x) { return same(x, l); })) return;
+    if (std::any_of(into.begin(), into.end(), [&](const Literal& x) { return same_condition(x, l); })) return;
     into.push_back(l);
     from.push_back(node(n).label);
   };

@@ -153,7 +153,7 @@ class Search {
       else if (a.attrs.empty() && a.root.kind == model::Term::Kind::value) args.emplace_back(d_.constants.intern(a.root.value));
       else args.emplace_back(std::nullopt);
     }
-    Operator& op = perform_op_;
+    Operator op;  // its nodes are copied into the plan: nothing refers to it afterwards
     op.exp = call.task ? expand(d_, *call.task, args) : expand_primitive(d_, *call.primitive, args);
     op.name = call.task ? call.task->name : call.primitive->name;
     if (!op.exp.error.empty()) {
@@ -304,17 +304,14 @@ class Search {
   }
 
   // A value `v` given to a fluent possibly satisfies `op want`.
+  // Orderings are decided on known values only, so beyond `=` "possibly" is "necessarily".
   bool possibly_satisfies(Term v, Op op, Term want) const {
-    if (op == Op::eq) return possibly_equal(v, want);
-    v = resolve(v), want = resolve(want);
-    if (v.is_var() || want.is_var()) return false;  // orderings are decided on known values only
-    return satisfies(d_.constants.value(v.id), op, d_.constants.value(want.id));
+    return op == Op::eq ? possibly_equal(v, want) : necessarily_satisfies(v, op, want);
   }
   bool necessarily_satisfies(Term v, Op op, Term want) const {
     v = resolve(v), want = resolve(want);
     if (op == Op::eq) return v == want;
-    if (v.is_var() || want.is_var()) return false;
-    return satisfies(d_.constants.value(v.id), op, d_.constants.value(want.id));
+    return !v.is_var() && !want.is_var() && satisfies(d_.constants, v.id, op, want.id);
   }
 
   bool establish_value(Term v, Op op, Term want) {
@@ -342,6 +339,16 @@ class Search {
 
   // --- library --------------------------------------------------------------------------------
 
+  // A task at its declared types, expanded and abstracted once whatever the attributes asked for.
+  const Operator& typed(const model::Task& t) {
+    auto [it, fresh] = typed_.try_emplace(&t);
+    if (fresh) {
+      it->second = Operator{t.name, expand(d_, t, {}), {}, {}};
+      if (it->second.exp.error.empty()) it->second.abs = abstract(d_, it->second.exp);
+    }
+    return it->second;
+  }
+
   const std::vector<const Operator*>& operators_for(Symbol attr) {
     auto [it, fresh] = by_attr_.try_emplace(attr);
     if (!fresh) return it->second;
@@ -358,9 +365,9 @@ class Search {
     auto object_gives = [&](const model::Instance* x, const model::Primitive* p) {
       return std::any_of(x->linearization.begin(), x->linearization.end(), [&](const auto* c) { return gives(c, p); });
     };
-    auto keep = [&](Operator op) {
+    auto keep = [&](Operator op, bool abstracted) {
       if (!op.exp.error.empty()) return;
-      op.abs = abstract(d_, op.exp);
+      if (!abstracted) op.abs = abstract(d_, op.exp);
       for (std::size_t k = 0; k < op.abs.main_effects.size(); ++k) {
         if (op.abs.main_effects[k].fluent.attr == attr) op.mains.push_back(op.abs.main_at[k]);
       }
@@ -370,9 +377,10 @@ class Search {
     };
     // Tasks first: a task brings the procedure around the action (getting there, holding it).
     for (const model::Task& t : d_.model.tasks) {
-      Expansion typed = expand(d_, t, {});
+      const Operator& base = typed(t);
+      const Expansion& typed = base.exp;
       if (!typed.error.empty()) continue;
-      keep(Operator{t.name, typed, {}, {}});
+      keep(base, true);
       for (int leaf : typed.leaves()) {
         const ExpansionNode& n = typed.nodes[static_cast<std::size_t>(leaf)];
         if (n.primitive->patient < 0) continue;
@@ -391,7 +399,7 @@ class Search {
             if (t.params[i].var == v.name) args[i] = c, param = true;
           }
           if (!param) pre[v.name] = c;
-          keep(Operator{fmt::format("{}[{}={}]", t.name, v.name, x->name), expand(d_, t, args, {}, pre), {}, {}});
+          keep(Operator{fmt::format("{}[{}={}]", t.name, v.name, x->name), expand(d_, t, args, {}, pre), {}, {}}, false);
         }
       }
     }
@@ -401,7 +409,7 @@ class Search {
         if (x->is_agent || !object_gives(x, &p)) continue;
         std::vector<std::optional<ConstId>> args(p.params.size());
         args[static_cast<std::size_t>(p.patient)] = d_.constants.object(x);
-        keep(Operator{fmt::format("{}({})", p.name, x->name), expand_primitive(d_, p, args), {}, {}});
+        keep(Operator{fmt::format("{}({})", p.name, x->name), expand_primitive(d_, p, args), {}, {}}, false);
       }
     }
     return list;
@@ -502,16 +510,14 @@ class Search {
     for (std::size_t s = steps_.size(); s-- > 2;) {
       const PlanStep& p = steps_[s];
       for (std::size_t k = 0; k < p.effects.size(); ++k) {
-        const Effect& x = p.effects[k];
-        if (!possibly_same(x.fluent, l.fluent) || !possibly_satisfies(x.value, l.op, l.value)) continue;
-        if (!can_precede(static_cast<int>(s), o)) continue;
+        if (!step_gives(s, p.effects[k], o)) continue;
         out.push_back(Choice{Choice::Kind::reuse, static_cast<int>(s), static_cast<int>(k), {}, 0, nullptr, 0, {}, {}});
       }
     }
     if (o.after.empty()) {
       if (auto it = facts_.find(l.fluent.attr); it != facts_.end()) {
         for (const auto& [f, v] : it->second) {
-          if (!possibly_same(f, l.fluent) || !possibly_satisfies(Term::constant(v), l.op, l.value)) continue;
+          if (!fact_gives(f, v, l)) continue;
           out.push_back(Choice{Choice::Kind::initial, 0, -1, f, v, nullptr, 0, {}, {}});
         }
       }
@@ -523,18 +529,12 @@ class Search {
     std::vector<std::pair<std::pair<std::size_t, int>, Choice>> inserts;
     for (const Operator* op : operators_for(l.fluent.attr)) {
       for (std::size_t m = 0; m < op->mains.size(); ++m) {
-        const auto [node, eff] = op->mains[m];
-        const Effect& x = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)];
-        if (!compatible(x.fluent, l.fluent) || !compatible_value(x.value, l)) continue;
+        if (!operator_gives(*op, op->mains[m], l)) continue;
         int gives = 0;
         for (const Open& other : open_) {
           if (other.done || other.lit.binding || other.precondition) continue;
-          for (const auto& [n2, e2] : op->mains) {
-            const Effect& y = op->exp.nodes[static_cast<std::size_t>(n2)].effects[static_cast<std::size_t>(e2)];
-            if (compatible(y.fluent, other.lit.fluent) && compatible_value(y.value, other.lit)) {
-              ++gives;
-              break;
-            }
+          if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, other.lit); })) {
+            ++gives;
           }
         }
         inserts.push_back({{op->exp.nodes.size(), -gives}, Choice{Choice::Kind::insert, 0, -1, {}, 0, op, static_cast<int>(m), {}, {}}});
@@ -561,8 +561,22 @@ class Search {
   bool compatible_value(Term op_value, const Literal& l) const {
     if (l.op == Op::eq) return compatible_term(op_value, l.value);
     Term want = resolve(l.value);
-    if (op_value.is_var() || want.is_var()) return false;
-    return satisfies(d_.constants.value(op_value.id), l.op, d_.constants.value(want.id));
+    return !op_value.is_var() && !want.is_var() && satisfies(d_.constants, op_value.id, l.op, want.id);
+  }
+
+  // The three kinds of establisher, tested alike by the alternatives and by their count: an
+  // effect of step s already in the plan, a fact of the initial state, the main effect `at` of
+  // an operator.
+  bool step_gives(std::size_t s, const Effect& x, const Open& o) const {
+    return possibly_same(x.fluent, o.lit.fluent) && possibly_satisfies(x.value, o.lit.op, o.lit.value) &&
+           can_precede(static_cast<int>(s), o);
+  }
+  bool fact_gives(const Fluent& f, ConstId v, const Literal& l) const {
+    return possibly_same(f, l.fluent) && possibly_satisfies(Term::constant(v), l.op, l.value);
+  }
+  bool operator_gives(const Operator& op, std::pair<int, int> at, const Literal& l) const {
+    const Effect& x = op.exp.nodes[static_cast<std::size_t>(at.first)].effects[static_cast<std::size_t>(at.second)];
+    return compatible(x.fluent, l.fluent) && compatible_value(x.value, l);
   }
 
   bool apply_open(std::size_t i, const Choice& c) {
@@ -750,17 +764,12 @@ class Search {
     std::size_t n = 0;
     const Literal& l = o.lit;
     for (std::size_t s = steps_.size(); s-- > 2 && n < cap;) {
-      for (const Effect& x : steps_[s].effects) {
-        if (possibly_same(x.fluent, l.fluent) && possibly_satisfies(x.value, l.op, l.value) &&
-            can_precede(static_cast<int>(s), o)) {
-          ++n;
-        }
-      }
+      for (const Effect& x : steps_[s].effects) n += step_gives(s, x, o) ? 1 : 0;
     }
     if (o.after.empty() && n < cap) {
       if (auto it = facts_.find(l.fluent.attr); it != facts_.end()) {
         for (const auto& [f, v] : it->second) {
-          if (possibly_same(f, l.fluent) && possibly_satisfies(Term::constant(v), l.op, l.value) && ++n >= cap) break;
+          if (fact_gives(f, v, l) && ++n >= cap) break;
         }
       }
     }
@@ -769,13 +778,7 @@ class Search {
     if (cap <= 1000) return cap;                   // an insertion at best: no better than what is found
     if (!o.precondition) {
       for (const Operator* op : operators_for(l.fluent.attr)) {
-        for (const auto& [node, eff] : op->mains) {
-          const Effect& x = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)];
-          if (compatible(x.fluent, l.fluent) && compatible_value(x.value, l)) {
-            ++n;
-            break;
-          }
-        }
+        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, l); })) ++n;
       }
       if (n > 0) return 1000 + n;
     }
@@ -798,10 +801,6 @@ class Search {
       s = k.consumer;
     }
     return false;
-  }
-
-  std::size_t open_count() const {
-    return static_cast<std::size_t>(std::count_if(open_.begin(), open_.end(), [](const Open& o) { return !o.done; }));
   }
 
   std::string describe(const Open& o, const Plan& p) const {
@@ -987,7 +986,7 @@ class Search {
   std::map<Symbol, std::vector<const Operator*>> by_attr_;
   std::set<Symbol> written_;  ///< attributes some action's effect writes
   std::deque<Operator> ops_;
-  Operator perform_op_;
+  std::map<const model::Task*, Operator> typed_;
   bool perform_ok_ = true;
   std::string failure_, nearest_failure_;
   Plan best_;
@@ -1015,15 +1014,24 @@ PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits)
   return Search(d, world, limits).run();
 }
 
-std::string to_string(const Domain& d, const Plan& p, const Term& t) {
-  const Term v = t.is_var() && t.id < p.values.size() ? p.values[t.id] : t;
-  return to_string(d, p.vars, v);
+namespace {
+
+// A term as the plan binds it: the constant of its variable's class, or the class's variable.
+Term bound(const Plan& p, Term t) { return t.is_var() && t.id < p.values.size() ? p.values[t.id] : t; }
+
+Fluent bound(const Plan& p, Fluent f) {
+  for (Term& t : f.args) t = bound(p, t);
+  return f;
 }
+
+}  // namespace
+
+std::string to_string(const Domain& d, const Plan& p, const Term& t) { return to_string(d, p.vars, bound(p, t)); }
 
 std::string to_string(const Domain& d, const Plan& p, const Literal& l) {
   Literal b = l;
-  for (Term& t : b.fluent.args) t = t.is_var() && t.id < p.values.size() ? p.values[t.id] : t;
-  if (b.value.is_var() && b.value.id < p.values.size()) b.value = p.values[b.value.id];
+  b.fluent = bound(p, b.fluent);
+  b.value = bound(p, b.value);
   return to_string(d, p.vars, b);
 }
 
@@ -1035,18 +1043,13 @@ std::string call_text(const Domain& d, const Plan& p, const PlanStep& s) {
 }
 
 GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* goals) {
-  auto value = [&](Term t) { return t.is_var() && t.id < p.values.size() ? p.values[t.id] : t; };
-  auto ground_fluent = [&](Fluent f) {
-    for (Term& t : f.args) t = value(t);
-    return f;
-  };
   auto condition = [&](const Literal& l) {
     GroundCondition c;
-    c.fluent = ground_fluent(l.fluent);
+    c.fluent = bound(p, l.fluent);
     c.op = l.op;
-    c.value = value(l.value).id;
+    c.value = bound(p, l.value).id;
     c.binding = l.binding;
-    if (l.binding) c.lhs = value(l.fluent.args.at(0)).id;
+    if (l.binding) c.lhs = bound(p, l.fluent.args.at(0)).id;
     c.text = to_string(d, p, l);
     return c;
   };
@@ -1061,7 +1064,7 @@ GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* 
       for (const Literal& l : s.subgoals) gs.conditions.push_back(condition(l));
       for (const Literal& l : s.preconditions) gs.conditions.push_back(condition(l));
     }
-    for (const Effect& x : s.effects) gs.effects.emplace_back(ground_fluent(x.fluent), value(x.value).id);
+    for (const Effect& x : s.effects) gs.effects.emplace_back(bound(p, x.fluent), bound(p, x.value).id);
     g.steps.push_back(std::move(gs));
   }
   if (goals) {

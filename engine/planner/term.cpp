@@ -69,4 +69,9 @@ bool satisfies(const model::Value& have, Op op, const model::Value& want) {
   }
 }
 
+bool satisfies(const ConstantPool& pool, ConstId have, Op op, ConstId want) {
+  if (have == want) return op == Op::eq || op == Op::le || op == Op::ge;
+  return satisfies(pool.value(have), op, pool.value(want));
+}
+
 }  // namespace aip::planner

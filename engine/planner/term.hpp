@@ -91,4 +91,8 @@ struct Effect {
 /// between quantities of one dimension (anything else never satisfies an ordering).
 [[nodiscard]] bool satisfies(const model::Value& have, Op op, const model::Value& want);
 
+/// The same for interned constants: one constant is equal to itself (so `=`, `<=` and `>=`
+/// hold), and two different ones are compared by value.
+[[nodiscard]] bool satisfies(const ConstantPool& pool, ConstId have, Op op, ConstId want);
+
 }  // namespace aip::planner
