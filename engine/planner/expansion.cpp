@@ -407,6 +407,7 @@ class Expander {
           }
         }
       }
+      changed = merge_recipe_values(find, bound, rank) || changed;
     }
     auto fix = [&](Term& t) { t = find(t); };
     for (ExpansionNode& n : out_.nodes) {
@@ -426,19 +427,89 @@ class Expander {
       }
     }
     // A read value is named by the path it reads, now in the surviving names (reads of a chain
-    // come in order, so a prefix is renamed before what it leads to).
+    // come in order, so a prefix is renamed before what it leads to). Its first read names it:
+    // a read comes before the conditions that use its value, and a value merged from several
+    // reads keeps the name of the earliest step's.
+    std::vector<bool> named(out_.vars.vars.size(), false);
     for (const ExpansionNode& n : out_.nodes) {
       for (const std::vector<Literal>* ls : {&n.subgoals, &n.preconditions}) {
         for (const Literal& l : *ls) {
           if (l.binding || l.op != Op::eq || !l.value.is_var() || l.fluent.args.size() != 1) continue;
           VarInfo& v = out_.vars.vars[l.value.id];
-          if (!v.derived) continue;
+          if (!v.derived || named[l.value.id]) continue;
+          named[l.value.id] = true;
           std::string root = to_string(d_, out_.vars, l.fluent.args[0]);
           if (root.size() > 2 && root.front() == '(') root = root.substr(1, root.size() - 2);
           v.name = root + "." + d_.symbols.name(l.fluent.attr);
         }
       }
     }
+  }
+
+  // The task's network is its recipe: a condition `F = v` of leaf c that a leaf p before it
+  // gives, p being the last step that may write F before c (any other writer ends before p
+  // ends or after c), is given by p, so the value p writes is v. carry-to(O?, Front?) then
+  // push(O?): the coordinates the push needs, `Mount?.observation-pt`, are the ones the carry
+  // brings it to, `Front?.coordinates`, which decides the mount. Without this the planner would
+  // choose the mount blindly and find out only steps later.
+  template <class Find, class Rank>
+  bool merge_recipe_values(const Find& find, std::vector<Term>& bound, const Rank& rank) {
+    const temporal::Network& net = out_.network;
+    auto rel = [&](std::size_t a, std::size_t b) {
+      return net.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
+    };
+    auto resolve = [&](Fluent f) {
+      for (Term& a : f.args) a = find(a);
+      return f;
+    };
+    bool changed = false;
+    for (std::size_t c = 0; c < out_.nodes.size(); ++c) {
+      const ExpansionNode& consumer = out_.nodes[c];
+      if (!consumer.primitive) continue;
+      for (const std::vector<Literal>* ls : {&consumer.subgoals, &consumer.preconditions}) {
+        for (const Literal& l : *ls) {
+          if (l.binding || l.op != Op::eq) continue;
+          const Fluent f = resolve(l.fluent);
+          std::optional<Term> given;
+          for (std::size_t p = 0; p < out_.nodes.size() && !given; ++p) {
+            if (p == c || !out_.nodes[p].primitive || !within(rel(p, c), ends_before_start)) continue;
+            for (const Effect& e : out_.nodes[p].effects) {
+              if (!(resolve(e.fluent) == f) || !last_writer(p, c, f, find)) continue;
+              given = find(e.value);
+              break;
+            }
+          }
+          if (!given) continue;
+          Term u = find(l.value), v = *given;
+          if (u == v || (!u.is_var() && !v.is_var())) continue;
+          if (!u.is_var() || (v.is_var() && rank(u) < rank(v))) std::swap(u, v);
+          bound[u.id] = v;
+          merge_restriction(u.id, v);
+          changed = true;
+        }
+      }
+    }
+    return changed;
+  }
+
+  // Leaf p is the last step that may write f before leaf c: every other leaf that may write it
+  // ends before p ends, or no earlier than c ends (c's conditions hold while it runs).
+  template <class Find>
+  bool last_writer(std::size_t p, std::size_t c, const Fluent& f, const Find& find) const {
+    const temporal::Network& net = out_.network;
+    auto rel = [&](std::size_t a, std::size_t b) {
+      return net.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
+    };
+    for (std::size_t w = 0; w < out_.nodes.size(); ++w) {
+      if (w == p || w == c || !out_.nodes[w].primitive) continue;
+      for (const Effect& x : out_.nodes[w].effects) {
+        Fluent g = x.fluent;
+        for (Term& a : g.args) a = find(a);
+        if (!may_alias(g, f)) continue;
+        if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), ends_no_earlier)) return false;
+      }
+    }
+    return true;
   }
 
   void merge_restriction(VarId from, const Term& into) {

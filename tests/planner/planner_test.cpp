@@ -212,6 +212,7 @@ TEST(Planner, TheShippedProblemsPlanAndCheck) {
            {"examples/swap-oru.aip", "swap-mbsu-1"},
            {"examples/swap-oru.aip", "swap-mbsu-1-by-task"},
            {"examples/change-filter.aip", "change-bfe-3"},
+           {"examples/change-filter.aip", "change-bfe-3-by-task"},
            {"examples/replace-pcb.aip", "replace-board-7-rack-off"}}) {
     SCOPED_TRACE(file + " " + problem);
     auto l = load_file(file);
