@@ -845,8 +845,9 @@ class Search {
     return false;
   }
 
-  // Keeps the plan as it stands as the nearest partial plan, `f` the flaw it is stuck on.
-  void remember_nearest(const Flaw& f) {
+  // Keeps the plan as it stands as the nearest partial plan: `f` is the flaw it is stuck on
+  // (a dead end), or the one it would have worked on next (a limit stopped the search).
+  void remember_nearest(const Flaw& f, bool dead_end = true) {
     best_ = snapshot();
     best_open_.clear();
     for (const Open& o : open_) {
@@ -854,12 +855,15 @@ class Search {
     }
     if (f.kind == Flaw::Kind::open) {
       const Open& o = open_[f.index];
-      nearest_failure_ = fmt::format("no step can achieve {}{}", describe(o, best_),
-                                     o.precondition ? " (a precondition: it must already hold)" : "");
+      nearest_failure_ = dead_end ? fmt::format("no step can achieve {}{}", describe(o, best_),
+                                                o.precondition ? " (a precondition: it must already hold)" : "")
+                                  : fmt::format("the next condition to achieve was {}", describe(o, best_));
     } else if (f.kind == Flaw::Kind::threat) {
       const Threat& t = threats_[f.index];
-      nearest_failure_ = fmt::format("{} could defeat {} and no resolution holds", steps_[static_cast<std::size_t>(t.step)].name,
-                                     to_string(d_, best_, links_[static_cast<std::size_t>(t.link)].condition));
+      const std::string step = steps_[static_cast<std::size_t>(t.step)].name;
+      const std::string cond = to_string(d_, best_, links_[static_cast<std::size_t>(t.link)].condition);
+      nearest_failure_ = dead_end ? fmt::format("{} could defeat {} and no resolution holds", step, cond)
+                                  : fmt::format("the next threat to resolve was {} to {}", step, cond);
     } else {
       nearest_failure_.clear();
     }
@@ -877,7 +881,7 @@ class Search {
       std::string why;
       if (out_of_limits(why)) {
         out.limit = why;
-        if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(select());
+        if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(select(), false);
         out.plan = best_;
         out.failure = nearest_failure_;
         return PlanResult::Status::limit;
