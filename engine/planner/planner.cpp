@@ -29,6 +29,15 @@ std::string_view to_string(Resolution::Kind k) {
   return "?";
 }
 
+std::string_view to_string(Interference::Kind k) {
+  switch (k) {
+    case Interference::Kind::ordered: return "ordered";
+    case Interference::Kind::separation: return "separation";
+    case Interference::Kind::codesignation: return "codesignation";
+  }
+  return "?";
+}
+
 namespace {
 
 using temporal::Base;
@@ -38,6 +47,7 @@ using relations::ends_after_start;
 using relations::ends_before_end;
 using relations::ends_before_start;
 using relations::ends_no_earlier;
+using relations::ends_together;
 using relations::starts_no_later;
 
 
@@ -62,6 +72,12 @@ struct Threat {
   bool done = false;
 };
 
+/// Steps a < b that both write some attribute: they may clash if they can end together.
+struct Clash {
+  int a = 0, b = 0;
+  bool done = false;
+};
+
 /// A library entry: a primitive on one patient, or a task instance with some variables bound.
 struct Operator {
   std::string name;
@@ -71,7 +87,7 @@ struct Operator {
 };
 
 struct Choice {
-  enum class Kind : std::uint8_t { reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind };
+  enum class Kind : std::uint8_t { reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind, ends_first };
   Kind kind = Kind::reuse;
   int producer = 0, effect = -1;  ///< reuse
   Fluent fact;                    ///< initial: the fact used
@@ -79,10 +95,11 @@ struct Choice {
   const Operator* op = nullptr;   ///< insert
   int op_main = 0;                ///< insert: index into op->mains
   Term a, b;                      ///< separate / codesignate / bind
+  int first = 0, second = 0;      ///< ends_first: step `first` ends before step `second` ends
 };
 
 struct Flaw {
-  enum class Kind : std::uint8_t { none, open, threat } kind = Kind::none;
+  enum class Kind : std::uint8_t { none, open, threat, clash } kind = Kind::none;
   std::size_t index = 0;
 };
 
@@ -95,7 +112,16 @@ class Search {
       for (const model::Constraint& k : c.constraints) {
         for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
           for (const model::Condition& e : *block) {
-            if (!e.lhs.attrs.empty()) written_.insert(d.symbols.intern(e.lhs.attrs.back()));
+            if (e.lhs.attrs.empty()) continue;
+            Writer wr;
+            const model::Term& r = e.rhs.root;
+            if (e.rhs.attrs.empty() && (r.kind == model::Term::Kind::value || r.kind == model::Term::Kind::object)) {
+              wr.value = r.kind == model::Term::Kind::object ? d.constants.object(r.object) : d.constants.intern(r.value);
+            }
+            const model::Term& l = e.lhs.root;
+            if (e.lhs.attrs.size() == 1 && l.kind == model::Term::Kind::self) wr.of = &c;
+            if (e.lhs.attrs.size() == 1 && l.kind == model::Term::Kind::object) wr.object = d.constants.object(l.object);
+            written_[d.symbols.intern(e.lhs.attrs.back())].push_back(wr);
           }
         }
       }
@@ -174,7 +200,7 @@ class Search {
 
   // --- journal --------------------------------------------------------------------------------
 
-  enum class Undo : std::uint8_t { parent, value, restriction, open_done, link_active, threat_done };
+  enum class Undo : std::uint8_t { parent, value, restriction, open_done, link_active, threat_done, clash_done };
   struct Entry {
     Undo kind;
     std::uint32_t index;
@@ -183,12 +209,13 @@ class Search {
     const model::Characteristic* old_restriction = nullptr;
   };
   struct Mark {
-    std::size_t journal, steps, links, open, threats, resolutions, neq, vars, nodes, trail;
+    std::size_t journal, steps, links, open, threats, clashes, resolutions, interferences, neq, vars, nodes, trail;
   };
 
   Mark mark() const {
-    return {journal_.size(), steps_.size(), links_.size(), open_.size(), threats_.size(), resolutions_.size(),
-            neq_.size(), vars_.vars.size(), net_.size(), trail_.mark()};
+    return {journal_.size(), steps_.size(),   links_.size(),        open_.size(),
+            threats_.size(), clashes_.size(), resolutions_.size(), interferences_.size(),
+            neq_.size(),     vars_.vars.size(), net_.size(),       trail_.mark()};
   }
 
   void rollback(const Mark& m) {
@@ -201,6 +228,7 @@ class Search {
         case Undo::open_done: open_[e.index].done = e.old != 0; break;
         case Undo::link_active: links_[e.index].active = e.old != 0; break;
         case Undo::threat_done: threats_[e.index].done = e.old != 0; break;
+        case Undo::clash_done: clashes_[e.index].done = e.old != 0; break;
       }
       journal_.pop_back();
     }
@@ -208,7 +236,9 @@ class Search {
     links_.resize(m.links);
     open_.resize(m.open);
     threats_.resize(m.threats);
+    clashes_.resize(m.clashes);
     resolutions_.resize(m.resolutions);
+    interferences_.resize(m.interferences);
     neq_.resize(m.neq);
     vars_.vars.resize(m.vars);
     parent_.resize(m.vars);
@@ -225,6 +255,10 @@ class Search {
   void set_threat_done(std::size_t i) {
     journal_.push_back({Undo::threat_done, static_cast<std::uint32_t>(i), threats_[i].done ? 1U : 0U, {}, nullptr});
     threats_[i].done = true;
+  }
+  void set_clash_done(std::size_t i) {
+    journal_.push_back({Undo::clash_done, static_cast<std::uint32_t>(i), clashes_[i].done ? 1U : 0U, {}, nullptr});
+    clashes_[i].done = true;
   }
 
   // --- bindings -------------------------------------------------------------------------------
@@ -273,6 +307,13 @@ class Search {
       }
     }
     return !violates_neq();
+  }
+
+  // A non-codesignation: false if a and b are one already.
+  bool keep_apart(Term a, Term b) {
+    if (resolve(a) == resolve(b)) return false;
+    neq_.emplace_back(a, b);
+    return true;
   }
 
   bool possibly_equal(Term a, Term b) const {
@@ -478,12 +519,16 @@ class Search {
     for (std::size_t s = static_cast<std::size_t>(first); s < steps_.size(); ++s) {
       if (steps_[s].effects.empty()) continue;
       for (std::size_t k = 0; k < links_.size(); ++k) threats_.push_back({static_cast<int>(k), static_cast<int>(s), false});
+      // ... and clash with every step before it that writes one of the same attributes.
+      for (std::size_t t = 2; t < s; ++t) {
+        if (writes_common_attribute(steps_[t], steps_[s])) clashes_.push_back({static_cast<int>(t), static_cast<int>(s), false});
+      }
     }
     return first;
   }
 
-  int add_link(int producer, int effect, int consumer, const Literal& l) {
-    links_.push_back(CausalLink{producer, effect, consumer, l, true});
+  int add_link(int producer, int effect, int consumer, const Literal& l, bool rescue = false) {
+    links_.push_back(CausalLink{producer, effect, consumer, l, true, rescue});
     const int k = static_cast<int>(links_.size() - 1);
     for (std::size_t s = 2; s < steps_.size(); ++s) {
       if (!steps_[s].effects.empty()) threats_.push_back({k, static_cast<int>(s), false});
@@ -585,18 +630,14 @@ class Search {
     std::vector<temporal::Edge> changed;
     switch (c.kind) {
       case Choice::Kind::bind: return unify(c.a, c.b);
-      case Choice::Kind::separate: {
-        if (resolve(c.a) == resolve(c.b)) return false;
-        neq_.emplace_back(c.a, c.b);
-        return true;
-      }
+      case Choice::Kind::separate: return keep_apart(c.a, c.b);
       case Choice::Kind::reuse: {
         const Effect x = steps_[static_cast<std::size_t>(c.producer)].effects[static_cast<std::size_t>(c.effect)];
         if (!unify_fluents(x.fluent, o.lit.fluent) || !establish_value(x.value, o.lit.op, o.lit.value)) return false;
         constrain(c.producer, o.step, ends_before_start, changed);
         for (int t : o.after) constrain(t, c.producer, ends_before_end, changed);
         if (!propagate(changed)) return false;
-        add_link(c.producer, c.effect, o.step, o.lit);
+        add_link(c.producer, c.effect, o.step, o.lit, !o.after.empty());
         return true;
       }
       case Choice::Kind::initial: {
@@ -616,7 +657,7 @@ class Search {
         constrain(producer, o.step, ends_before_start, changed);
         for (int t : o.after) constrain(t, producer, ends_before_end, changed);
         if (!propagate(changed)) return false;
-        add_link(producer, eff, o.step, o.lit);
+        add_link(producer, eff, o.step, o.lit, !o.after.empty());
         return true;
       }
       default: return false;
@@ -672,7 +713,9 @@ class Search {
     if (k.condition.op == Op::eq && possibly_equal(x.value, k.condition.value)) {
       out.push_back(Choice{Choice::Kind::codesignate, 0, -1, {}, 0, nullptr, 0, x.value, k.condition.value});
     }
-    out.push_back(Choice{Choice::Kind::white_knight, 0, -1, {}, 0, nullptr, 0, {}, {}});
+    // Not against a link that already gives a condition a white knight reopened: two clobberers
+    // undoing each other's work would otherwise call for white knights without end.
+    if (!k.rescue) out.push_back(Choice{Choice::Kind::white_knight, 0, -1, {}, 0, nullptr, 0, {}, {}});
     return out;
   }
 
@@ -690,8 +733,7 @@ class Search {
         break;
       case Choice::Kind::separate:
         r.kind = Resolution::Kind::separation;
-        if (resolve(c.a) == resolve(c.b)) return false;
-        neq_.emplace_back(c.a, c.b);
+        if (!keep_apart(c.a, c.b)) return false;
         break;
       case Choice::Kind::codesignate:
         r.kind = Resolution::Kind::codesignation;
@@ -723,6 +765,80 @@ class Search {
     });
   }
 
+  // --- clashes: two writes at one instant ---------------------------------------------------------
+
+  static bool writes_common_attribute(const PlanStep& a, const PlanStep& b) {
+    return std::any_of(a.effects.begin(), a.effects.end(), [&](const Effect& x) {
+      return std::any_of(b.effects.begin(), b.effects.end(), [&](const Effect& y) { return x.fluent.attr == y.fluent.attr; });
+    });
+  }
+
+  // The effects of the clash's steps that may give one fluent different values at one instant,
+  // or (-1, -1). Effects hold from a step's end, so only steps that may end together clash.
+  std::pair<int, int> clash_effects(const Clash& c) const {
+    if ((rel(c.a, c.b) & ends_together).is_empty()) return {-1, -1};
+    const PlanStep& a = steps_[static_cast<std::size_t>(c.a)];
+    const PlanStep& b = steps_[static_cast<std::size_t>(c.b)];
+    for (std::size_t i = 0; i < a.effects.size(); ++i) {
+      for (std::size_t j = 0; j < b.effects.size(); ++j) {
+        const Effect& x = a.effects[i];
+        const Effect& y = b.effects[j];
+        if (possibly_same(x.fluent, y.fluent) && !(resolve(x.value) == resolve(y.value))) {
+          return {static_cast<int>(i), static_cast<int>(j)};
+        }
+      }
+    }
+    return {-1, -1};
+  }
+
+  // Either ends first (the older step first: it was planned as the earlier), or the fluents
+  // are kept apart, or the values made one.
+  std::vector<Choice> alternatives_clash(const Clash& c) const {
+    std::vector<Choice> out;
+    const auto [i, j] = clash_effects(c);
+    const Effect& x = steps_[static_cast<std::size_t>(c.a)].effects[static_cast<std::size_t>(i)];
+    const Effect& y = steps_[static_cast<std::size_t>(c.b)].effects[static_cast<std::size_t>(j)];
+    Choice first{Choice::Kind::ends_first, 0, -1, {}, 0, nullptr, 0, {}, {}, c.a, c.b};
+    out.push_back(first);
+    std::swap(first.first, first.second);
+    out.push_back(first);
+    for (std::size_t k = 0; k < x.fluent.args.size(); ++k) {
+      if (!(resolve(x.fluent.args[k]) == resolve(y.fluent.args[k]))) {
+        out.push_back(Choice{Choice::Kind::separate, 0, -1, {}, 0, nullptr, 0, x.fluent.args[k], y.fluent.args[k], 0, 0});
+      }
+    }
+    if (possibly_equal(x.value, y.value)) {
+      out.push_back(Choice{Choice::Kind::codesignate, 0, -1, {}, 0, nullptr, 0, x.value, y.value, 0, 0});
+    }
+    return out;
+  }
+
+  bool apply_clash(std::size_t i, const Choice& ch) {
+    const Clash c = clashes_[i];
+    const auto [ei, ej] = clash_effects(c);
+    set_clash_done(i);
+    Interference r{Interference::Kind::ordered, c.a, c.b, ei, ej};
+    std::vector<temporal::Edge> changed;
+    switch (ch.kind) {
+      case Choice::Kind::ends_first:
+        constrain(ch.first, ch.second, ends_before_end, changed);
+        if (ch.first != c.a) r.first = c.b, r.second = c.a, std::swap(r.first_effect, r.second_effect);
+        break;
+      case Choice::Kind::separate:
+        r.kind = Interference::Kind::separation;
+        if (!keep_apart(ch.a, ch.b)) return false;
+        break;
+      case Choice::Kind::codesignate:
+        r.kind = Interference::Kind::codesignation;
+        if (!unify(ch.a, ch.b)) return false;
+        break;
+      default: return false;
+    }
+    if (!propagate(changed)) return false;
+    interferences_.push_back(r);
+    return true;
+  }
+
   // --- flaw selection -------------------------------------------------------------------------
 
   // Threats first (they only narrow), then binding constraints, then the open condition with
@@ -750,16 +866,28 @@ class Search {
         if (n == 0) break;
       }
     }
+    if (best && best_count != deferred) return {Flaw::Kind::open, *best};
+    // Clashes once every condition that can be worked on is: the links and threat resolutions
+    // decide most of them, and an order chosen before them is a guess.
+    for (std::size_t i = 0; i < clashes_.size(); ++i) {
+      if (clashes_[i].done) continue;
+      if (clash_effects(clashes_[i]).first < 0) {
+        set_clash_done(i);  // no longer possible
+        continue;
+      }
+      return {Flaw::Kind::clash, i};
+    }
     if (best) return {Flaw::Kind::open, *best};
     return {};
   }
 
   // How hard `o` is to achieve now: the number of effects already in the plan and of initial
   // facts that could give it; failing those, 1000 plus the number of operators that could be
-  // inserted for it (any insertion commits more than any reuse). A condition nothing can give
-  // now, but that a side effect of some action writes, is deferred: a step inserted for
-  // another reason may give it (pcb's push needs its slot free, which only pulling the old
-  // board does, as a side effect). It is taken up last.
+  // inserted for it (a choice between insertions commits more than any reuse), or 1 if only
+  // one operator can (forced). A condition nothing can give now, but that a side effect of some
+  // action may write, is deferred: a step inserted for another reason may give it (pcb's push
+  // needs its slot free, which only pulling the old board does, as a side effect). It is taken
+  // up last. One that no action can write is a dead end: 0.
   std::size_t count_alternatives(const Open& o, std::size_t cap) {
     std::size_t n = 0;
     const Literal& l = o.lit;
@@ -774,15 +902,32 @@ class Search {
       }
     }
     if (n > 0) return n;
-    if (!written_.count(l.fluent.attr)) return 0;  // no action writes it: a dead end, taken at once
-    if (cap <= 1000) return cap;                   // an insertion at best: no better than what is found
+    if (!may_be_written(l)) return 0;  // no action writes such a value: a dead end, taken at once
+    if (cap <= 1) return cap;          // an insertion at best: no better than what is found
     if (!o.precondition) {
       for (const Operator* op : operators_for(l.fluent.attr)) {
-        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, l); })) ++n;
+        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, l); })) {
+          if (++n > 1 && cap <= 1000) return cap;
+        }
       }
+      if (n == 1) return 1;  // forced: one operator only, as committed as a single reuse
       if (n > 0) return 1000 + n;
     }
-    return written_.count(l.fluent.attr) ? deferred : 0;
+    return deferred;
+  }
+
+  // Some effect of some action may give `l`'s fluent a value that satisfies it.
+  bool may_be_written(const Literal& l) const {
+    auto it = written_.find(l.fluent.attr);
+    if (it == written_.end()) return false;
+    const Term want = resolve(l.value);
+    const Term target = l.fluent.args.size() == 1 ? resolve(l.fluent.args[0]) : Term::var(0);
+    return std::any_of(it->second.begin(), it->second.end(), [&](const Writer& w) {
+      if (w.value && !want.is_var() && !satisfies(d_.constants, *w.value, l.op, want.id)) return false;
+      if (target.is_var()) return true;
+      if (w.object) return *w.object == target.id;
+      return !w.of || has_characteristic(d_, target.id, w.of);
+    });
   }
 
   // True if achieving `l` for `step` by a new step would repeat a condition that a step the
@@ -809,27 +954,137 @@ class Search {
 
   // --- the search -----------------------------------------------------------------------------
 
+  std::vector<Choice> alternatives(const Flaw& f) {
+    switch (f.kind) {
+      case Flaw::Kind::open: return alternatives_open(f.index);
+      case Flaw::Kind::threat: return alternatives_threat(threats_[f.index]);
+      case Flaw::Kind::clash: return alternatives_clash(clashes_[f.index]);
+      case Flaw::Kind::none: break;
+    }
+    return {};
+  }
+
+  bool apply(const Flaw& f, const Choice& c) {
+    switch (f.kind) {
+      case Flaw::Kind::open: return apply_open(f.index, c);
+      case Flaw::Kind::threat: return apply_threat(f.index, c);
+      case Flaw::Kind::clash: return apply_clash(f.index, c);
+      case Flaw::Kind::none: break;
+    }
+    return false;
+  }
+
+  std::string clash_text(const Clash& c, const Plan& p) const {
+    const auto [i, j] = clash_effects(c);
+    const PlanStep& a = steps_[static_cast<std::size_t>(c.a)];
+    const PlanStep& b = steps_[static_cast<std::size_t>(c.b)];
+    if (i < 0) return fmt::format("{} and {} writing at one instant", a.name, b.name);
+    return fmt::format("{} writing {} and {} writing {} at one instant", a.name,
+                       to_string(d_, p, a.effects[static_cast<std::size_t>(i)]), b.name,
+                       to_string(d_, p, b.effects[static_cast<std::size_t>(j)]));
+  }
+
+  // The frames (by depth in the search stack) whose choices explain a failure: every frame
+  // below `prefix`, and `extra`.
+  struct Conflicts {
+    std::size_t prefix = 0;
+    std::set<std::size_t> extra;
+    void add(std::size_t f) {
+      if (f >= prefix) extra.insert(f);
+    }
+    void add_all_below(std::size_t k) {
+      prefix = std::max(prefix, k);
+      extra.erase(extra.begin(), extra.lower_bound(prefix));
+    }
+    void merge(const Conflicts& o) {
+      add_all_below(o.prefix);
+      for (std::size_t f : o.extra) add(f);
+    }
+    [[nodiscard]] std::optional<std::size_t> deepest() const {
+      if (!extra.empty()) return *extra.rbegin();
+      if (prefix > 0) return prefix - 1;
+      return std::nullopt;
+    }
+    void remove(std::size_t h) {  // h is the deepest
+      if (!extra.empty() && *extra.rbegin() == h) extra.erase(h);
+      else if (prefix == h + 1) prefix = h;
+    }
+  };
+
   struct Frame {
     Mark mark;
     Flaw flaw;
     std::vector<Choice> choices;
     std::size_t next = 0;
+    Conflicts conflicts;  ///< of the choices tried so far that failed
   };
+
+  // The frame of `stack` whose choice added the entry `index` of the list a mark measures with
+  // `field`, or nullopt if the setup did.
+  template <class Field>
+  static std::optional<std::size_t> owner(const std::vector<Frame>& stack, Field field, std::size_t index) {
+    auto it = std::upper_bound(stack.begin(), stack.end(), index,
+                               [&](std::size_t i, const Frame& f) { return i < f.mark.*field; });
+    if (it == stack.begin()) return std::nullopt;
+    return static_cast<std::size_t>(it - stack.begin() - 1);
+  }
+
+  // Why open condition i, for which nothing in the plan, the initial state or the library can
+  // give a satisfying value, cannot be achieved: the frame that made the condition and those
+  // that bound its terms (the classes of its variables, their values, restrictions and
+  // non-codesignations). As long as those choices stand, no other choice can help: no action
+  // writes such a value, and bindings only narrow. Otherwise (nullopt), every frame may matter.
+  std::optional<Conflicts> explain_dead_end(const std::vector<Frame>& stack, std::size_t i) const {
+    const Open& o = open_[i];
+    if (o.lit.binding || may_be_written(o.lit)) return std::nullopt;
+    Conflicts c;
+    if (auto f = owner(stack, &Mark::open, i)) c.add(*f);
+    std::set<VarId> chain;
+    std::vector<Term> roots;
+    auto walk = [&](Term t) {
+      if (!t.is_var()) return;
+      VarId u = t.id;
+      while (parent_[u] != u) chain.insert(u), u = parent_[u];
+      chain.insert(u);
+      roots.push_back(resolve(t));
+    };
+    for (const Term& t : o.lit.fluent.args) walk(t);
+    walk(o.lit.value);
+    if (chain.empty() || stack.empty()) return c;
+    for (std::size_t j = stack.front().mark.journal; j < journal_.size(); ++j) {
+      const Entry& e = journal_[j];
+      const bool binding = e.kind == Undo::parent || e.kind == Undo::value || e.kind == Undo::restriction;
+      if (binding && chain.count(e.index)) {
+        if (auto f = owner(stack, &Mark::journal, j)) c.add(*f);
+      }
+    }
+    for (std::size_t j = stack.front().mark.neq; j < neq_.size(); ++j) {
+      const Term a = resolve(neq_[j].first), b = resolve(neq_[j].second);
+      if (std::any_of(roots.begin(), roots.end(), [&](const Term& r) { return r == a || r == b; })) {
+        if (auto f = owner(stack, &Mark::neq, j)) c.add(*f);
+      }
+    }
+    return c;
+  }
 
   std::string trace_text(const Frame& f, const Choice& c) const {
     Plan p = snapshot();
     std::string flaw;
     if (f.flaw.kind == Flaw::Kind::open) {
       flaw = describe(open_[f.flaw.index], p);
+    } else if (f.flaw.kind == Flaw::Kind::clash) {
+      flaw = clash_text(clashes_[f.flaw.index], p);
     } else {
       const Threat& t = threats_[f.flaw.index];
       flaw = fmt::format("threat {} to {}", steps_[static_cast<std::size_t>(t.step)].name,
                          to_string(d_, p, links_[static_cast<std::size_t>(t.link)].condition));
     }
-    static constexpr const char* kinds[] = {"reuse", "initial", "insert", "demote", "promote", "separate", "codesignate", "white knight", "bind"};
+    static constexpr const char* kinds[] = {"reuse",    "initial",     "insert",       "demote", "promote",
+                                            "separate", "codesignate", "white knight", "bind",   "end first"};
     std::string how = kinds[static_cast<int>(c.kind)];
     if (c.kind == Choice::Kind::insert) how += " " + c.op->name;
     if (c.kind == Choice::Kind::reuse) how += " " + steps_[static_cast<std::size_t>(c.producer)].name;
+    if (c.kind == Choice::Kind::ends_first) how += " " + steps_[static_cast<std::size_t>(c.first)].name;
     return fmt::format("[{}/{}] {}: {}", f.next, f.choices.size(), flaw, how);
   }
 
@@ -864,6 +1119,8 @@ class Search {
       const std::string cond = to_string(d_, best_, links_[static_cast<std::size_t>(t.link)].condition);
       nearest_failure_ = dead_end ? fmt::format("{} could defeat {} and no resolution holds", step, cond)
                                   : fmt::format("the next threat to resolve was {} to {}", step, cond);
+    } else if (f.kind == Flaw::Kind::clash) {
+      nearest_failure_ = fmt::format("{}{}", dead_end ? "" : "the next conflict to resolve was ", clash_text(clashes_[f.index], best_));
     } else {
       nearest_failure_.clear();
     }
@@ -892,19 +1149,42 @@ class Search {
         if (finish(out)) return PlanResult::Status::found;
         descend = false;  // not groundable or not executable: try other choices
       }
+      // Backjumping (conflict-directed): a failure explained by some frames goes back to the
+      // deepest of them, handing it the rest of the explanation; the frames in between are
+      // skipped, since no choice of theirs could help. An unexplained failure blames every frame
+      // below, which is chronological backtracking.
+      auto fail_with = [&](Conflicts c) {
+        const std::optional<std::size_t> h = c.deepest();
+        const std::size_t to = h ? *h + 1 : 0;
+        stats_.backtracks += stack.size() - to;
+        stack.resize(to);
+        if (!h) return;
+        c.remove(*h);
+        stack.back().conflicts.merge(c);
+      };
+      if (!descend && !stack.empty()) stack.back().conflicts.add_all_below(stack.size() - 1);
       if (descend) {
-        Frame fr{mark(), f, f.kind == Flaw::Kind::open ? alternatives_open(f.index) : alternatives_threat(threats_[f.index]), 0};
-        if (trace_ && fr.choices.empty()) {
-          const std::string what = f.kind == Flaw::Kind::open ? describe(open_[f.index], snapshot()) : "a threat";
-          std::fprintf(stderr, "%*sdead end: nothing achieves %s\n", static_cast<int>(stack.size() + 1), "", what.c_str());
+        Frame fr{mark(), f, alternatives(f), 0, {}};
+        if (fr.choices.empty()) {
+          if (trace_) {
+            const std::string what = f.kind == Flaw::Kind::open ? describe(open_[f.index], snapshot()) : "a threat or clash";
+            std::fprintf(stderr, "%*sdead end: nothing achieves %s\n", static_cast<int>(stack.size() + 1), "", what.c_str());
+          }
+          // The nearest partial plan is the deepest dead end. It is copied only there: a copy at
+          // every deeper node would cost as much as the search.
+          if (stack.size() + 1 > best_depth) {
+            best_depth = stack.size() + 1;
+            remember_nearest(f);
+          }
+          std::optional<Conflicts> why_not = f.kind == Flaw::Kind::open ? explain_dead_end(stack, f.index) : std::nullopt;
+          if (!why_not) {
+            why_not.emplace();
+            why_not->add_all_below(stack.size());
+          }
+          fail_with(std::move(*why_not));
+        } else {
+          stack.push_back(std::move(fr));
         }
-        // The nearest partial plan is the deepest dead end. It is copied only there: a copy at
-        // every deeper node would cost as much as the search.
-        if (fr.choices.empty() && stack.size() + 1 > best_depth) {
-          best_depth = stack.size() + 1;
-          remember_nearest(f);
-        }
-        stack.push_back(std::move(fr));
       }
       // Take the next choice of the newest frame with one left.
       bool applied = false;
@@ -912,16 +1192,25 @@ class Search {
         Frame& top = stack.back();
         rollback(top.mark);
         if (top.next == top.choices.size()) {
+          // Its alternatives were those the plan above it allowed: another choice there may
+          // allow more, or not raise this flaw at all. So an exhausted frame blames every frame
+          // below; only the frames between a dead end and its explanation are skipped.
+          Conflicts c = std::move(top.conflicts);
+          c.add_all_below(stack.size() - 1);
           stack.pop_back();
           ++stats_.backtracks;
+          fail_with(std::move(c));
           continue;
         }
         const Choice& c = top.choices[top.next++];
         ++stats_.nodes;
         const std::string what = trace_ ? trace_text(top, c) : std::string();
-        applied = top.flaw.kind == Flaw::Kind::open ? apply_open(top.flaw.index, c) : apply_threat(top.flaw.index, c);
+        applied = apply(top.flaw, c);
         if (trace_) std::fprintf(stderr, "%*s%s%s\n", static_cast<int>(stack.size()), "", what.c_str(), applied ? "" : "  FAILED");
-        if (!applied) rollback(top.mark);
+        if (!applied) {
+          rollback(top.mark);
+          top.conflicts.add_all_below(stack.size() - 1);
+        }
       }
       if (!applied) {
         out.plan = best_.steps.empty() ? snapshot() : best_;
@@ -973,6 +1262,7 @@ class Search {
     p.steps = steps_;
     p.links = links_;
     p.resolutions = resolutions_;
+    p.interferences = interferences_;
     p.network = net_;
     p.vars = vars_;
     for (VarId v = 0; v < vars_.vars.size(); ++v) p.values.push_back(resolve(Term::var(v)));
@@ -988,7 +1278,15 @@ class Search {
 
   std::map<Symbol, std::vector<std::pair<Fluent, ConstId>>> facts_;
   std::map<Symbol, std::vector<const Operator*>> by_attr_;
-  std::set<Symbol> written_;  ///< attributes some action's effect writes
+  /// An effect of some characteristic's constraint, as far as it is known without a plan: the
+  /// value it writes (if a constant) and on what (the patient, so an object having `of`; one
+  /// object; or, through a longer path, anything).
+  struct Writer {
+    std::optional<ConstId> value;
+    const model::Characteristic* of = nullptr;
+    std::optional<ConstId> object;
+  };
+  std::map<Symbol, std::vector<Writer>> written_;  ///< by the attribute written
   std::deque<Operator> ops_;
   std::map<const model::Task*, Operator> typed_;
   bool perform_ok_ = true;
@@ -1000,6 +1298,8 @@ class Search {
   std::vector<CausalLink> links_;
   std::vector<Open> open_;
   std::vector<Threat> threats_;
+  std::vector<Clash> clashes_;
+  std::vector<Interference> interferences_;
   std::vector<Resolution> resolutions_;
   VarSpace vars_;
   std::vector<VarId> parent_;
@@ -1034,6 +1334,13 @@ std::string to_string(const Domain& d, const Plan& p, const Term& t) { return to
 
 std::string to_string(const Domain& d, const Plan& p, const Literal& l) {
   Literal b = l;
+  b.fluent = bound(p, b.fluent);
+  b.value = bound(p, b.value);
+  return to_string(d, p.vars, b);
+}
+
+std::string to_string(const Domain& d, const Plan& p, const Effect& e) {
+  Effect b = e;
   b.fluent = bound(p, b.fluent);
   b.value = bound(p, b.value);
   return to_string(d, p.vars, b);

@@ -40,6 +40,7 @@ struct CausalLink {
   int consumer = 0;
   Literal condition;
   bool active = true;  ///< false once replaced by a later establisher (a white knight)
+  bool rescue = false;  ///< it gives again a condition a white knight reopened
 };
 
 /// How a threat was resolved, for the rationale.
@@ -52,10 +53,22 @@ struct Resolution {
 
 [[nodiscard]] std::string_view to_string(Resolution::Kind k);
 
+/// Two steps that could write different values to one fluent at the same instant (which no
+/// execution can do), and how they were kept apart.
+struct Interference {
+  enum class Kind : std::uint8_t { ordered, separation, codesignation };
+  Kind kind = Kind::ordered;
+  int first = 0, second = 0;  ///< ordered: `first` ends before `second` ends
+  int first_effect = 0, second_effect = 0;
+};
+
+[[nodiscard]] std::string_view to_string(Interference::Kind k);
+
 struct Plan {
   std::vector<PlanStep> steps;
   std::vector<CausalLink> links;
   std::vector<Resolution> resolutions;
+  std::vector<Interference> interferences;
   temporal::Network network;  ///< over steps (node i is step i), path-consistent
   VarSpace vars;
   std::vector<Term> values;  ///< every variable's binding at the end: a constant, or itself
@@ -84,6 +97,7 @@ struct PlanResult {
 /// A term as bound in the plan: the object or value, or the variable's name.
 [[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Term& t);
 [[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Literal& l);
+[[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Effect& e);
 /// `grasp(board-7)`, `install(board-9, slot-3)`.
 [[nodiscard]] std::string call_text(const Domain& d, const Plan& p, const PlanStep& s);
 

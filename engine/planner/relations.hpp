@@ -17,6 +17,8 @@ inline constexpr Relation ends_before_end = relations_where([](int, int x2, int,
 inline constexpr Relation ends_after_start = relations_where([](int, int x2, int y1, int) { return x2 > y1; });
 /// x ends no earlier than y ends.
 inline constexpr Relation ends_no_earlier = relations_where([](int, int x2, int, int y2) { return x2 >= y2; });
+/// x and y end at the same instant.
+inline constexpr Relation ends_together = relations_where([](int, int x2, int, int y2) { return x2 == y2; });
 /// x starts no later than y starts.
 inline constexpr Relation starts_no_later = relations_where([](int x1, int, int y1, int) { return x1 <= y1; });
 /// [s, d, f, =]: x lies within y.

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "aip/planner/planner.hpp"
+#include "aip/planner/relations.hpp"
 #include "aip/temporal/composition.hpp"
 #include "planner/load.hpp"
 
@@ -144,6 +145,78 @@ TEST(Planner, AGoalNothingCanGiveFailsAndSaysWhich) {
   Planned p = plan_problem(*l, "never");
   EXPECT_EQ(p.result.status, PlanResult::Status::no_plan);
   EXPECT_NE(p.result.failure.find("a.clean = no for goal"), std::string::npos) << p.result.failure;
+}
+
+TEST(Planner, TwoWritesOfOneFluentNeverEndTogether) {
+  // vent leaves the valve open, seal closes it: seal may end after vent, never with it.
+  auto l = load_file("tests/cli/aipc/explain_conflicting_writes.aip");
+  Planned p = plan_problem(*l, "vent-and-seal");
+  expect_checked(p);
+  const Plan& plan = p.result.plan;
+  std::vector<int> vent = steps_called(plan, "vent"), seal = steps_called(plan, "seal");
+  ASSERT_EQ(vent.size(), 1U);
+  ASSERT_EQ(seal.size(), 1U);
+  const Relation r = rel(plan, vent[0], seal[0]);
+  EXPECT_TRUE((r & relations::ends_together).is_empty()) << temporal::to_string(r);
+  EXPECT_FALSE((r & relations::ends_before_end).is_empty()) << temporal::to_string(r);
+  ASSERT_EQ(plan.interferences.size(), 1U);
+  EXPECT_EQ(plan.interferences[0].kind, Interference::Kind::ordered);
+  EXPECT_EQ(plan.interferences[0].first, vent[0]);
+}
+
+TEST(Planner, AConditionNoActionCanGiveFailsAtOnceWhateverElseWasChosen) {
+  // fix needs a spare nothing makes (only a box's spare is ever written): a dead end taken up as
+  // soon as fix is inserted, rather than after every way of using a, b and c was tried.
+  auto l = load_text(R"(
+primitive act(O? : thing)
+primitive use(O? : thing)
+primitive fix(O? : gadget)
+primitive stock(O? : box)
+characteristic thing {
+  done : bool = no
+  used : bool = no
+  on act() { main-effects { self.done = yes } }
+  on use() { subgoals { self.done = yes }  main-effects { self.used = yes  self.done = no } }
+}
+characteristic gadget {
+  fixed : bool = no
+  spare : bool = no
+  on fix() { subgoals { self.spare = yes }  main-effects { self.fixed = yes } }
+}
+characteristic box {
+  spare : bool = no
+  on stock() { main-effects { self.spare = yes } }
+}
+object a : thing
+object b : thing
+object c : thing
+object g : gadget
+object crate : box
+problem stuck { goal { a.used = yes  b.used = yes  c.used = yes  a.done = yes  b.done = yes  g.fixed = yes } }
+)");
+  Planned p = plan_problem(*l, "stuck");
+  EXPECT_EQ(p.result.status, PlanResult::Status::no_plan);
+  EXPECT_NE(p.result.failure.find("g.spare = yes for fix-1"), std::string::npos) << p.result.failure;
+  EXPECT_LT(p.result.stats.nodes, 20U);
+}
+
+TEST(Planner, TwoStepsThatUndoEachOtherDoNotCallForWhiteKnightsWithoutEnd) {
+  // p1 gives c = no but b = yes, p2 gives b = no but c = yes: no plan has both.
+  auto l = load_text(R"(
+primitive p1(O? : thing)
+primitive p2(O? : thing)
+characteristic thing {
+  b : bool = yes
+  c : bool = yes
+  on p1() { main-effects { self.c = no }  side-effects { self.b = yes } }
+  on p2() { main-effects { self.c = yes  self.b = no } }
+}
+object o1 : thing
+problem both { goal { o1.c = no  o1.b = no } }
+)");
+  Planned p = plan_problem(*l, "both");
+  EXPECT_EQ(p.result.status, PlanResult::Status::no_plan);
+  EXPECT_LT(p.result.stats.nodes, 100U);
 }
 
 TEST(Planner, TheNodeLimitStopsTheSearchWithUnknown) {

@@ -40,17 +40,23 @@ struct Hierarchy {
   }
 };
 
+// What step `s`'s effect `e` writes: `o2.a = no`.
+std::string written(const planner::Domain& d, const planner::Plan& p, int s, int e) {
+  return planner::to_string(d, p, p.steps[static_cast<std::size_t>(s)].effects[static_cast<std::size_t>(e)]);
+}
+
 // The hierarchy, each step under its parent, then the relations between siblings.
 std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
   const planner::Plan& p = r.plan;
   std::string out;
   std::size_t primitives = 0;
   for (std::size_t i = 2; i < p.steps.size(); ++i) primitives += p.steps[i].primitive ? 1 : 0;
-  out += fmt::format("plan for {}: {} steps ({} primitive), {} causal links, {} threats resolved\n", problem.name,
+  out += fmt::format("plan for {}: {} steps ({} primitive), {} causal links, {} threats resolved", problem.name,
                      p.steps.size() - 2, primitives, std::count_if(p.links.begin(), p.links.end(), [](const auto& l) {
                        return l.active;
                      }),
                      p.resolutions.size());
+  out += p.interferences.empty() ? "\n" : fmt::format(", {} conflicting writes kept apart\n", p.interferences.size());
   for (const std::string& o : r.open_conditions) out += "  open: " + o + "\n";
   const Hierarchy h(p);
   const std::vector<int>& top = h.top;
@@ -159,6 +165,18 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
         break;
     }
   }
+  if (!p.interferences.empty()) out += "conflicting writes\n";
+  for (const planner::Interference& x : p.interferences) {
+    const std::string& a = p.steps[static_cast<std::size_t>(x.first)].name;
+    const std::string& b = p.steps[static_cast<std::size_t>(x.second)].name;
+    const std::string what = fmt::format("{} and {} could end at one instant writing {} and {}", a, b,
+                                         written(d, p, x.first, x.first_effect), written(d, p, x.second, x.second_effect));
+    switch (x.kind) {
+      case planner::Interference::Kind::ordered: out += fmt::format("  {} ends before {} ends: {}\n", a, b, what); break;
+      case planner::Interference::Kind::separation: out += fmt::format("  kept to different objects: {}\n", what); break;
+      case planner::Interference::Kind::codesignation: out += fmt::format("  made to write one value: {}\n", what); break;
+    }
+  }
   return out;
 }
 
@@ -222,6 +240,15 @@ std::string plan_json(const Driver& drv, const planner::Domain& d, const planner
                    {"condition", planner::to_string(d, p, k.condition)}});
   }
   j["resolutions"] = std::move(res);
+  nlohmann::ordered_json writes = nlohmann::ordered_json::array();
+  for (const planner::Interference& x : p.interferences) {
+    writes.push_back({{"kind", std::string(planner::to_string(x.kind))},
+                      {"first", p.steps[static_cast<std::size_t>(x.first)].name},
+                      {"first_effect", written(d, p, x.first, x.first_effect)},
+                      {"second", p.steps[static_cast<std::size_t>(x.second)].name},
+                      {"second_effect", written(d, p, x.second, x.second_effect)}});
+  }
+  j["interferences"] = std::move(writes);
   return j.dump(2) + "\n";
 }
 
