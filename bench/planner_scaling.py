@@ -8,12 +8,10 @@ and the process's peak memory. Usage:
 """
 import argparse
 import os
-import re
-import resource
-import subprocess
 import sys
 import tempfile
-import time
+
+from planbench import HEADER, run_plan
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -57,26 +55,15 @@ def main():
     ap.add_argument('--dir', default=None)
     a = ap.parse_args()
     folder = a.dir or tempfile.mkdtemp(prefix='aip-scaling-')
-    print(f'{"N":>4} {"status":>8} {"steps":>6} {"refinements":>12} {"backtracks":>11} {"plan ms":>9} {"wall s":>7} {"peak MB":>8}')
+    print(f'{"N":>4} {HEADER}')
     n = 1
     while n <= a.max:
         path = os.path.join(folder, f'replace-{n}.aip')
         with open(path, 'w') as f:
             f.write(world(n))
-        start = time.monotonic()
-        before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        p = subprocess.run([a.aipc, '-v', '-I', ROOT, '--max-nodes', str(a.max_nodes), '--timeout', str(a.timeout),
-                            'plan', path], capture_output=True, text=True)
-        wall = time.monotonic() - start
-        peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        out = p.stdout + p.stderr
-        steps = re.search(r': (\d+) steps', out)
-        search = re.search(r'search: (\d+) refinements, (\d+) backtracks, ([\d.]+) ms', out)
-        status = {0: 'found', 1: 'no-plan', 2: 'limit'}.get(p.returncode, f'rc={p.returncode}')
-        print(f'{n:>4} {status:>8} {steps.group(1) if steps else "-":>6} {search.group(1) if search else "-":>12} '
-              f'{search.group(2) if search else "-":>11} {search.group(3) if search else "-":>9} {wall:>7.2f} '
-              f'{max(peak, before) / 1024:>8.1f}', flush=True)
-        if p.returncode != 0:
+        code, line = run_plan(a.aipc, ROOT, path, a.max_nodes, a.timeout)
+        print(f'{n:>4} {line}', flush=True)
+        if code != 0:
             break
         n *= 2
     return 0

@@ -87,7 +87,10 @@ struct Operator {
 };
 
 struct Choice {
-  enum class Kind : std::uint8_t { reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind, ends_first };
+  enum class Kind : std::uint8_t {
+    reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind, ends_first,
+    insertions  ///< stands for the insertions, listed when it is reached
+  };
   Kind kind = Kind::reuse;
   int producer = 0, effect = -1;  ///< reuse
   Fluent fact;                    ///< initial: the fact used
@@ -195,6 +198,7 @@ class Search {
   }
 
   void add_open(int step, const Literal& l, bool precondition, std::vector<int> after = {}) {
+    open_by_attr_[l.fluent.attr].push_back(open_.size());
     open_.push_back(Open{step, l, precondition, std::move(after), false});
   }
 
@@ -234,6 +238,9 @@ class Search {
     }
     steps_.resize(m.steps);
     links_.resize(m.links);
+    for (auto& [attr, list] : open_by_attr_) {
+      while (!list.empty() && list.back() >= m.open) list.pop_back();
+    }
     open_.resize(m.open);
     threats_.resize(m.threats);
     clashes_.resize(m.clashes);
@@ -422,6 +429,7 @@ class Search {
       const Expansion& typed = base.exp;
       if (!typed.error.empty()) continue;
       keep(base, true);
+      std::set<std::pair<VarId, const model::Instance*>> variants;  // leaves share patients
       for (int leaf : typed.leaves()) {
         const ExpansionNode& n = typed.nodes[static_cast<std::size_t>(leaf)];
         if (n.primitive->patient < 0) continue;
@@ -431,6 +439,7 @@ class Search {
         if (v.derived) continue;
         for (const model::Instance* x : w_.objects) {
           if (x->is_agent || !object_gives(x, n.primitive)) continue;
+          if (!variants.emplace(patient.id, x).second) continue;
           if (v.restriction && !x->has(v.restriction)) continue;
           const ConstId c = d_.constants.object(x);
           std::vector<std::optional<ConstId>> args(t.params.size());
@@ -454,6 +463,58 @@ class Search {
       }
     }
     return list;
+  }
+
+  // The operators whose main effects give an attribute, indexed by the object the effect is on
+  // when that is fixed (a primitive on one object, a task variant with its patient bound): a
+  // condition on one object looks only at those and at the ones whose object is a variable.
+  struct Givers {
+    std::vector<std::pair<const Operator*, int>> all;  ///< (operator, main) in library order
+    std::map<ConstId, std::vector<std::uint32_t>> on;  ///< positions in `all` by the object
+    std::vector<std::uint32_t> on_variable;            ///< positions whose object is not fixed
+  };
+
+  const Givers& givers(Symbol attr) {
+    auto [it, fresh] = givers_.try_emplace(attr);
+    if (!fresh) return it->second;
+    Givers& g = it->second;
+    for (const Operator* op : operators_for(attr)) {
+      for (std::size_t m = 0; m < op->mains.size(); ++m) {
+        const auto [node, eff] = op->mains[m];
+        const Effect& x = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)];
+        const auto pos = static_cast<std::uint32_t>(g.all.size());
+        g.all.emplace_back(op, static_cast<int>(m));
+        if (!x.fluent.args.empty() && !x.fluent.args[0].is_var()) g.on[x.fluent.args[0].id].push_back(pos);
+        else g.on_variable.push_back(pos);
+      }
+    }
+    return g;
+  }
+
+  // Calls f(operator, main) for each main effect of an operator that can give `l`, in library
+  // order, until f returns false.
+  template <class F>
+  void visit_givers(const Literal& l, F f) {
+    const Givers& g = givers(l.fluent.attr);
+    auto try_one = [&](std::uint32_t pos) {
+      const auto [op, m] = g.all[pos];
+      return !operator_gives(*op, op->mains[static_cast<std::size_t>(m)], l) || f(op, m);
+    };
+    const Term arg = l.fluent.args.empty() ? Term::var(0) : resolve(l.fluent.args[0]);
+    if (arg.is_var()) {
+      for (std::uint32_t pos = 0; pos < g.all.size(); ++pos) {
+        if (!try_one(pos)) return;
+      }
+      return;
+    }
+    static const std::vector<std::uint32_t> none;
+    auto it = g.on.find(arg.id);
+    const std::vector<std::uint32_t>& fixed = it == g.on.end() ? none : it->second;
+    std::size_t a = 0, b = 0;  // merge the two position lists in order
+    while (a < fixed.size() || b < g.on_variable.size()) {
+      const bool take_a = b == g.on_variable.size() || (a < fixed.size() && fixed[a] < g.on_variable[b]);
+      if (!try_one(take_a ? fixed[a++] : g.on_variable[b++])) return;
+    }
   }
 
   // --- refinements ----------------------------------------------------------------------------
@@ -501,13 +562,17 @@ class Search {
       steps_.push_back(std::move(s));
       net_.add_node(steps_.back().name);
     }
+    // The expansion's own network is closed, and the new steps are related to the old ones only
+    // through the initial state and the goal, which every step lies between: the union is
+    // closed too, so only the edges to those two need propagating (propagating all of the
+    // hierarchy's pairs would cost the cube of its size for nothing).
+    std::vector<temporal::Edge> internal;
     for (std::size_t a = 0; a < e.nodes.size(); ++a) {
       const int sa = first + static_cast<int>(a);
       constrain(init_step, sa, ends_before_start, changed);
       constrain(sa, goal_step, ends_before_start, changed);
       for (std::size_t b = a + 1; b < e.nodes.size(); ++b) {
-        constrain(sa, first + static_cast<int>(b),
-                  e.network.get(static_cast<NodeId>(a), static_cast<NodeId>(b)), changed);
+        constrain(sa, first + static_cast<int>(b), e.network.get(static_cast<NodeId>(a), static_cast<NodeId>(b)), internal);
       }
     }
     for (std::size_t a = 0; a < e.nodes.size(); ++a) {
@@ -568,26 +633,45 @@ class Search {
       }
     }
     if (o.precondition || loops(o.step, l)) return out;
+    // Insertions are listed only once every reuse has failed: listing them expands the library's
+    // operators for the attribute, which a plan that reuses never needs.
+    if (!out.empty()) {
+      out.push_back(Choice{Choice::Kind::insertions, 0, -1, {}, 0, nullptr, 0, {}, {}});
+      return out;
+    }
+    add_insertions(i, out);
+    return out;
+  }
+
+  void add_insertions(std::size_t i, std::vector<Choice>& out) {
+    const Literal& l = open_[i].lit;
     // Insertion: the smallest operators first (a primitive before a task that contains it: the
     // least commitment), and among equals the one whose main effects give the most open
     // conditions.
     std::vector<std::pair<std::pair<std::size_t, int>, Choice>> inserts;
-    for (const Operator* op : operators_for(l.fluent.attr)) {
-      for (std::size_t m = 0; m < op->mains.size(); ++m) {
-        if (!operator_gives(*op, op->mains[m], l)) continue;
-        int gives = 0;
-        for (const Open& other : open_) {
+    visit_givers(l, [&](const Operator* op, int m) {
+      int gives = 0;
+      for (const auto& [node, eff] : op->mains) {  // the open conditions on each attribute it gives, once
+        const Symbol attr = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)].fluent.attr;
+        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) {
+              return at < std::pair{node, eff} &&
+                     op->exp.nodes[static_cast<std::size_t>(at.first)].effects[static_cast<std::size_t>(at.second)].fluent.attr == attr;
+            })) {
+          continue;
+        }
+        for (std::size_t j : open_by_attr_[attr]) {
+          const Open& other = open_[j];
           if (other.done || other.lit.binding || other.precondition) continue;
           if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, other.lit); })) {
             ++gives;
           }
         }
-        inserts.push_back({{op->exp.nodes.size(), -gives}, Choice{Choice::Kind::insert, 0, -1, {}, 0, op, static_cast<int>(m), {}, {}}});
       }
-    }
+      inserts.push_back({{op->exp.nodes.size(), -gives}, Choice{Choice::Kind::insert, 0, -1, {}, 0, op, m, {}, {}}});
+      return true;
+    });
     std::stable_sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (auto& [key, c] : inserts) out.push_back(c);
-    return out;
   }
 
   // An operator's term (in its own space) and a plan term may denote the same thing.
@@ -905,11 +989,15 @@ class Search {
     if (!may_be_written(l)) return 0;  // no action writes such a value: a dead end, taken at once
     if (cap <= 1) return cap;          // an insertion at best: no better than what is found
     if (!o.precondition) {
-      for (const Operator* op : operators_for(l.fluent.attr)) {
-        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return operator_gives(*op, at, l); })) {
-          if (++n > 1 && cap <= 1000) return cap;
-        }
-      }
+      const Operator* last = nullptr;
+      bool capped = false;
+      visit_givers(l, [&](const Operator* op, int) {
+        if (op == last) return true;  // another main effect of the same operator
+        last = op;
+        if (++n > 1 && cap <= 1000) capped = true;
+        return !capped;
+      });
+      if (capped) return cap;
       if (n == 1) return 1;  // forced: one operator only, as committed as a single reuse
       if (n > 0) return 1000 + n;
     }
@@ -1079,8 +1167,8 @@ class Search {
       flaw = fmt::format("threat {} to {}", steps_[static_cast<std::size_t>(t.step)].name,
                          to_string(d_, p, links_[static_cast<std::size_t>(t.link)].condition));
     }
-    static constexpr const char* kinds[] = {"reuse",    "initial",     "insert",       "demote", "promote",
-                                            "separate", "codesignate", "white knight", "bind",   "end first"};
+    static constexpr const char* kinds[] = {"reuse",       "initial",      "insert", "demote",    "promote",   "separate",
+                                            "codesignate", "white knight", "bind",   "end first", "insertions"};
     std::string how = kinds[static_cast<int>(c.kind)];
     if (c.kind == Choice::Kind::insert) how += " " + c.op->name;
     if (c.kind == Choice::Kind::reuse) how += " " + steps_[static_cast<std::size_t>(c.producer)].name;
@@ -1202,6 +1290,11 @@ class Search {
           fail_with(std::move(c));
           continue;
         }
+        if (top.choices[top.next].kind == Choice::Kind::insertions) {
+          top.choices.erase(top.choices.begin() + static_cast<std::ptrdiff_t>(top.next));
+          add_insertions(top.flaw.index, top.choices);
+          continue;
+        }
         const Choice& c = top.choices[top.next++];
         ++stats_.nodes;
         const std::string what = trace_ ? trace_text(top, c) : std::string();
@@ -1278,6 +1371,7 @@ class Search {
 
   std::map<Symbol, std::vector<std::pair<Fluent, ConstId>>> facts_;
   std::map<Symbol, std::vector<const Operator*>> by_attr_;
+  std::map<Symbol, Givers> givers_;
   /// An effect of some characteristic's constraint, as far as it is known without a plan: the
   /// value it writes (if a constant) and on what (the patient, so an object having `of`; one
   /// object; or, through a longer path, anything).
@@ -1297,6 +1391,7 @@ class Search {
   std::vector<PlanStep> steps_;
   std::vector<CausalLink> links_;
   std::vector<Open> open_;
+  std::map<Symbol, std::vector<std::size_t>> open_by_attr_;  ///< indices into open_, by attribute
   std::vector<Threat> threats_;
   std::vector<Clash> clashes_;
   std::vector<Interference> interferences_;

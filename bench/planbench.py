@@ -1,0 +1,25 @@
+"""Shared by the planner benchmarks: run `aipc -v plan` on one file and read its figures."""
+import re
+import resource
+import subprocess
+import time
+
+HEADER = f'{"status":>8} {"steps":>6} {"refinements":>12} {"backtracks":>11} {"plan ms":>9} {"wall s":>7} {"peak MB":>8}'
+
+
+def run_plan(aipc, include, path, max_nodes, timeout):
+    """Plans `path`; returns (exit code, the figures as one line in HEADER's columns)."""
+    start = time.monotonic()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    p = subprocess.run([aipc, '-v', '-I', include, '--max-nodes', str(max_nodes), '--timeout', str(timeout),
+                        'plan', path], capture_output=True, text=True)
+    wall = time.monotonic() - start
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    out = p.stdout + p.stderr
+    steps = re.search(r': (\d+) steps', out)
+    search = re.search(r'search: (\d+) refinements, (\d+) backtracks, ([\d.]+) ms', out)
+    status = {0: 'found', 1: 'no-plan', 2: 'limit'}.get(p.returncode, f'rc={p.returncode}')
+    line = (f'{status:>8} {steps.group(1) if steps else "-":>6} {search.group(1) if search else "-":>12} '
+            f'{search.group(2) if search else "-":>11} {search.group(3) if search else "-":>9} {wall:>7.2f} '
+            f'{max(peak, before) / 1024:>8.1f}')
+    return p.returncode, line
