@@ -1,4 +1,5 @@
 """Shared by the planner benchmarks: run `aipc -v plan` on one file and read its figures."""
+import os
 import re
 import resource
 import subprocess
@@ -23,3 +24,11 @@ def run_plan(aipc, include, path, max_nodes, timeout):
             f'{search.group(2) if search else "-":>11} {search.group(3) if search else "-":>9} {wall:>7.2f} '
             f'{max(peak, before) / 1024:>8.1f}')
     return p.returncode, line
+
+
+def add_common_arguments(ap, root):
+    """--aipc, --max-nodes, --timeout and --dir, shared by the planner benchmarks."""
+    ap.add_argument('--aipc', default=os.path.join(root, 'build', 'tools', 'aipc', 'aipc'))
+    ap.add_argument('--max-nodes', type=int, default=200000)
+    ap.add_argument('--timeout', type=float, default=120)
+    ap.add_argument('--dir', default=None, help='where the generated files go (default: a temporary folder)')

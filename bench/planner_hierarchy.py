@@ -15,7 +15,7 @@ import os
 import sys
 import tempfile
 
-from planbench import HEADER, run_plan
+from planbench import HEADER, add_common_arguments, run_plan
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -45,12 +45,9 @@ def leaves(family, depth):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument('--aipc', default=os.path.join(ROOT, 'build', 'tools', 'aipc', 'aipc'))
+    add_common_arguments(ap, ROOT)
     ap.add_argument('--family', choices=['binary', 'chain'], default='binary')
     ap.add_argument('--max-depth', type=int, default=8)
-    ap.add_argument('--max-nodes', type=int, default=200000)
-    ap.add_argument('--timeout', type=float, default=120)
-    ap.add_argument('--dir', default=None)
     a = ap.parse_args()
     folder = a.dir or tempfile.mkdtemp(prefix='aip-hierarchy-')
     print(f'{"D":>4} {"leaves":>7} {HEADER}')

@@ -11,7 +11,7 @@ import os
 import sys
 import tempfile
 
-from planbench import HEADER, run_plan
+from planbench import HEADER, add_common_arguments, run_plan
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -48,11 +48,8 @@ def world(n):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument('--aipc', default=os.path.join(ROOT, 'build', 'tools', 'aipc', 'aipc'))
+    add_common_arguments(ap, ROOT)
     ap.add_argument('--max', type=int, default=64)
-    ap.add_argument('--max-nodes', type=int, default=200000)
-    ap.add_argument('--timeout', type=float, default=120)
-    ap.add_argument('--dir', default=None)
     a = ap.parse_args()
     folder = a.dir or tempfile.mkdtemp(prefix='aip-scaling-')
     print(f'{"N":>4} {HEADER}')
