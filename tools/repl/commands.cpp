@@ -23,7 +23,7 @@ constexpr std::array command_table = {
             run_minimal},
     Command{"load", "FILE [N]", "add the assertions of a network file (GQR or named format; N-th network)",
             Operands::files, run_load},
-    Command{"plan", "FILE.aip PROBLEM", "plan a problem and add the plan's network, its steps named as aipc plan prints them",
+    Command{"plan", "[FILE.aip] PROBLEM", "plan a problem (of the .aip file loaded last, without FILE) and add the plan's network",
             Operands::files, run_plan},
     Command{"save", "FILE", "write the assertions to FILE in named format", Operands::files, run_save},
     Command{"dot", "[FILE]", "write the closure as a Graphviz graph to FILE (standard output without one)",

@@ -96,6 +96,7 @@ void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
     s.report().note(inv.line, "nothing was loaded from '" + path.text + "'");
     return;
   }
+  s.last_aip = path.text;
   AssertionNetwork merged = s.network();
   std::size_t tasks = 0, links = 0, undecided = 0;
   for (const model::Task& t : m.tasks) {

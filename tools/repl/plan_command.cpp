@@ -1,4 +1,4 @@
-// `plan FILE.aip PROBLEM`: plans a problem and loads the plan's network, its steps as nodes.
+// `plan [FILE.aip] PROBLEM`: plans a problem and loads the plan's network, its steps as nodes.
 #include "aip/model/sema.hpp"
 #include "aip/planner/planner.hpp"
 #include "commands.hpp"
@@ -6,19 +6,30 @@
 namespace aip::repl {
 
 void run_plan(Session& s, const Invocation& inv) {
-  if (!expect_args(s, inv, 2, 2)) return;
-  const Word& path = inv.args[0];
-  const Word& name = inv.args[1];
-  diag::DiagnosticEngine diags;
-  model::Model m = model::analyse({path.text}, s.sources().files(), diags, s.sema_options());
-  s.report().report(diags.diagnostics());
-  if (diags.has_errors()) {
-    s.report().note(inv.line, "nothing was planned: '" + path.text + "' has errors");
+  if (!expect_args(s, inv, 1, 2)) return;
+  // `plan PROBLEM` plans from the .aip file loaded last.
+  const bool named_file = inv.args.size() == 2;
+  const Word& name = inv.args[named_file ? 1 : 0];
+  if (!named_file && name.text.ends_with(".aip")) {
+    s.report().error(name.range, "which problem? `plan FILE.aip PROBLEM`");
     return;
   }
+  if (!named_file && s.last_aip.empty()) {
+    s.report().error(name.range, "no .aip file is loaded: `plan FILE.aip PROBLEM`, or `load FILE.aip` first");
+    return;
+  }
+  const std::string path = named_file ? inv.args[0].text : s.last_aip;
+  diag::DiagnosticEngine diags;
+  model::Model m = model::analyse({path}, s.sources().files(), diags, s.sema_options());
+  s.report().report(diags.diagnostics());
+  if (diags.has_errors()) {
+    s.report().note(inv.line, "nothing was planned: '" + path + "' has errors");
+    return;
+  }
+  s.last_aip = path;
   const model::Problem* problem = m.problem(name.text);
   if (!problem) {
-    s.report().error(name.range, "'" + path.text + "' has no problem named '" + name.text + "'");
+    s.report().error(name.range, "'" + path + "' has no problem named '" + name.text + "'");
     return;
   }
   planner::Domain domain(m);

@@ -34,6 +34,7 @@ struct SessionOptions {
 class Session {
  public:
   SessionOptions options;
+  std::string last_aip;  ///< the .aip file last loaded or planned from: `plan PROBLEM` plans from it
 
   /// How `load FILE.aip` and `plan` analyse files: the session's -I, stdlib and limits.
   [[nodiscard]] model::SemaOptions sema_options() const {
