@@ -147,7 +147,7 @@ TEST(Planner, AGoalNothingCanGiveFailsAndSaysWhich) {
   EXPECT_NE(p.result.failure.find("a.clean = no for goal"), std::string::npos) << p.result.failure;
 }
 
-TEST(Planner, TwoWritesOfOneFluentNeverEndTogether) {
+TEST(Planner, APromotedClobbererAndTwoWritesOfOneFluentNeverEndingTogether) {
   // vent leaves the valve open, seal closes it: seal may end after vent, never with it.
   auto l = load_file("tests/cli/aipc/explain_conflicting_writes.aip");
   Planned p = plan_problem(*l, "vent-and-seal");
@@ -162,6 +162,12 @@ TEST(Planner, TwoWritesOfOneFluentNeverEndTogether) {
   ASSERT_EQ(plan.interferences.size(), 1U);
   EXPECT_EQ(plan.interferences[0].kind, Interference::Kind::ordered);
   EXPECT_EQ(plan.interferences[0].first, vent[0]);
+  // seal would close the valve vent needs open: promoted, it ends no earlier than vent ends,
+  // and may still start before vent does.
+  ASSERT_EQ(plan.resolutions.size(), 1U);
+  EXPECT_EQ(plan.resolutions[0].kind, Resolution::Kind::promotion);
+  EXPECT_EQ(plan.resolutions[0].threat, seal[0]);
+  EXPECT_TRUE(rel(plan, seal[0], vent[0]).contains(Base::contains)) << temporal::to_string(rel(plan, seal[0], vent[0]));
 }
 
 TEST(Planner, AConditionNoActionCanGiveFailsAtOnceWhateverElseWasChosen) {
