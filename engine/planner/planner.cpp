@@ -651,12 +651,12 @@ class Search {
     std::vector<std::pair<std::pair<std::size_t, int>, Choice>> inserts;
     visit_givers(l, [&](const Operator* op, int m) {
       int gives = 0;
-      for (const auto& [node, eff] : op->mains) {  // the open conditions on each attribute it gives, once
-        const Symbol attr = op->exp.nodes[static_cast<std::size_t>(node)].effects[static_cast<std::size_t>(eff)].fluent.attr;
-        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) {
-              return at < std::pair{node, eff} &&
-                     op->exp.nodes[static_cast<std::size_t>(at.first)].effects[static_cast<std::size_t>(at.second)].fluent.attr == attr;
-            })) {
+      auto attr_of = [&](std::pair<int, int> at) {
+        return op->exp.nodes[static_cast<std::size_t>(at.first)].effects[static_cast<std::size_t>(at.second)].fluent.attr;
+      };
+      for (const std::pair<int, int>& main : op->mains) {  // the open conditions on each attribute it gives, once
+        const Symbol attr = attr_of(main);
+        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return at < main && attr_of(at) == attr; })) {
           continue;
         }
         for (std::size_t j : open_by_attr_[attr]) {
