@@ -77,13 +77,13 @@ class Expander {
  public:
   Expander(Domain& d, Expansion& out, const ExpansionLimits& limits) : d_(d), out_(out), limits_(limits) {}
 
-  std::vector<Literal> compile(Names& names, const std::vector<model::Condition>& cs, const Term& self) {
+  std::vector<Literal> compile(Names& names, const std::vector<model::Condition>& cs) {
     std::vector<Literal> out;
     for (const model::Condition& c : cs) {
       for (const std::string& v : variables_of(c)) {
         if (!names.count(v)) names[v] = Term::var(out_.vars.fresh(v));
       }
-      condition(c, names, self, "", out);
+      condition(c, names, Term{}, "", out);
     }
     return out;
   }
@@ -529,11 +529,11 @@ class Expander {
 }  // namespace
 
 std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
-                                        const std::vector<model::Condition>& conditions, const Term& self) {
+                                        const std::vector<model::Condition>& conditions) {
   Expansion scratch;
   scratch.vars = std::move(vars);
   ExpansionLimits limits;
-  std::vector<Literal> out = Expander(d, scratch, limits).compile(names, conditions, self);
+  std::vector<Literal> out = Expander(d, scratch, limits).compile(names, conditions);
   vars = std::move(scratch.vars);
   return out;
 }

@@ -91,11 +91,9 @@ struct ExpansionLimits {
                                          const std::vector<std::optional<ConstId>>& args);
 
 /// Compiles the conditions of one scope; `names` maps its variables to terms, and a variable not
-/// in it becomes a fresh variable of `vars` (and is added). `self` is what `self` denotes (a
-/// constraint's patient or agent); conditions outside a constraint do not use it.
+/// in it becomes a fresh variable of `vars` (and is added).
 [[nodiscard]] std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
-                                                      const std::vector<model::Condition>& conditions,
-                                                      const Term& self = Term{});
+                                                      const std::vector<model::Condition>& conditions);
 
 /// The task's constraints as seen from outside (paper §2.2, task abstraction): the conditions
 /// of its nodes not established inside the group, and the effects that reach past it.

@@ -10,22 +10,25 @@ bool has_characteristic(const Domain& d, ConstId object, const model::Characteri
   return v.kind == model::Value::Kind::object && v.object && v.object->has(c);
 }
 
-namespace {
-
-// The value of a ground path in `state`: nullopt where some step of it is unknown.
-std::optional<ConstId> evaluate(Domain& d, const State& state, const model::Path& p) {
-  ConstId at = 0;
-  switch (p.root.kind) {
-    case model::Term::Kind::object: at = d.constants.object(p.root.object); break;
-    case model::Term::Kind::value: at = d.constants.intern(p.root.value); break;
-    default: return std::nullopt;  // variables and self have no value in a world
-  }
-  for (const std::string& attr : p.attrs) {
+std::optional<ConstId> path_value(Domain& d, const State& state, ConstId root, const std::vector<std::string>& attrs) {
+  ConstId at = root;
+  for (const std::string& attr : attrs) {
     std::optional<ConstId> next = state.get(Fluent{d.symbols.intern(attr), {Term::constant(at)}});
     if (!next) return std::nullopt;
     at = *next;
   }
   return at;
+}
+
+namespace {
+
+// The value of a ground path in `state`: nullopt where some step of it is unknown.
+std::optional<ConstId> evaluate(Domain& d, const State& state, const model::Path& p) {
+  switch (p.root.kind) {
+    case model::Term::Kind::object: return path_value(d, state, d.constants.object(p.root.object), p.attrs);
+    case model::Term::Kind::value: return path_value(d, state, d.constants.intern(p.root.value), p.attrs);
+    default: return std::nullopt;  // variables and self have no value in a world
+  }
 }
 
 }  // namespace

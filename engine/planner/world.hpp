@@ -45,6 +45,10 @@ struct World {
 /// a property with no value) is skipped and named in `unresolved`.
 [[nodiscard]] World make_world(Domain& d, const model::Problem& problem, std::vector<std::string>* unresolved = nullptr);
 
+/// The value `root.a.b…` has in `state`, following `attrs`; nullopt where a step is unknown.
+[[nodiscard]] std::optional<ConstId> path_value(Domain& d, const State& state, ConstId root,
+                                                const std::vector<std::string>& attrs);
+
 /// True if the constant is an object that has `c` (or `c` is null).
 [[nodiscard]] bool has_characteristic(const Domain& d, ConstId object, const model::Characteristic* c);
 
