@@ -32,3 +32,17 @@ def add_common_arguments(ap, root):
     ap.add_argument('--max-nodes', type=int, default=200000)
     ap.add_argument('--timeout', type=float, default=120)
     ap.add_argument('--dir', default=None, help='where the generated files go (default: a temporary folder)')
+
+
+def sweep(a, header, cases):
+    """Plans each (row label, file name, .aip text) of `cases` in a's folder, printing a row per
+    case under `header`, until one fails (the sizes after it would fail too)."""
+    print(f'{header} {HEADER}')
+    for label, name, text in cases:
+        path = os.path.join(a.dir, name)
+        with open(path, 'w') as f:
+            f.write(text)
+        code, line = run_plan(a.aipc, a.include, path, a.max_nodes, a.timeout)
+        print(f'{label} {line}', flush=True)
+        if code != 0:
+            break

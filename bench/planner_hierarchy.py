@@ -15,7 +15,7 @@ import os
 import sys
 import tempfile
 
-from planbench import HEADER, add_common_arguments, run_plan
+from planbench import add_common_arguments, sweep
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -49,18 +49,14 @@ def main():
     ap.add_argument('--family', choices=['binary', 'chain'], default='binary')
     ap.add_argument('--max-depth', type=int, default=8)
     a = ap.parse_args()
-    folder = a.dir or tempfile.mkdtemp(prefix='aip-hierarchy-')
-    print(f'{"D":>4} {"leaves":>7} {HEADER}')
-    depth = 1
-    while depth <= a.max_depth:
-        path = os.path.join(folder, f'{a.family}-{depth}.aip')
-        with open(path, 'w') as f:
-            f.write(world(a.family, depth))
-        code, line = run_plan(a.aipc, ROOT, path, a.max_nodes, a.timeout)
-        print(f'{depth:>4} {leaves(a.family, depth):>7} {line}', flush=True)
-        if code != 0:
-            break
-        depth = depth + 1 if a.family == 'binary' else depth * 2
+    a.dir = a.dir or tempfile.mkdtemp(prefix='aip-hierarchy-')
+    a.include = ROOT
+    if a.family == 'binary':
+        depths = range(1, a.max_depth + 1)
+    else:
+        depths = [d for d in (2 ** k for k in range(16)) if d <= a.max_depth]
+    sweep(a, f'{"D":>4} {"leaves":>7}', ((f'{d:>4} {leaves(a.family, d):>7}', f'{a.family}-{d}.aip', world(a.family, d))
+                                         for d in depths))
     return 0
 
 

@@ -11,7 +11,7 @@ import os
 import sys
 import tempfile
 
-from planbench import HEADER, add_common_arguments, run_plan
+from planbench import add_common_arguments, sweep
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -51,18 +51,10 @@ def main():
     add_common_arguments(ap, ROOT)
     ap.add_argument('--max', type=int, default=64)
     a = ap.parse_args()
-    folder = a.dir or tempfile.mkdtemp(prefix='aip-scaling-')
-    print(f'{"N":>4} {HEADER}')
-    n = 1
-    while n <= a.max:
-        path = os.path.join(folder, f'replace-{n}.aip')
-        with open(path, 'w') as f:
-            f.write(world(n))
-        code, line = run_plan(a.aipc, ROOT, path, a.max_nodes, a.timeout)
-        print(f'{n:>4} {line}', flush=True)
-        if code != 0:
-            break
-        n *= 2
+    a.dir = a.dir or tempfile.mkdtemp(prefix='aip-scaling-')
+    a.include = ROOT
+    sizes = [n for n in (2 ** k for k in range(16)) if n <= a.max]
+    sweep(a, f'{"N":>4}', ((f'{n:>4}', f'replace-{n}.aip', world(n)) for n in sizes))
     return 0
 
 
