@@ -35,6 +35,7 @@ add_library(aip
   planner/check.cpp
   planner/planner.cpp
   translate/physical.cpp
+  translate/translate.cpp
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp

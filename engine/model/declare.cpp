@@ -273,7 +273,10 @@ void Analyzer::analyse_instance_members(Instance& inst, const ast::Instance& a) 
         diags_.report(diag::DiagId::sema_duplicate_value, range(as->name), p->name);
         continue;
       }
-      if (auto v = convert(as->value, p->type)) inst.values[p->name] = *v;
+      if (auto v = convert(as->value, p->type)) {
+        inst.values[p->name] = *v;
+        inst.value_where[p->name] = range(*as);
+      }
     } else if (const auto* can = boost::get<ast::Can>(&m)) {
       for (const Primitive* prim : analyse_can(*can))
         if (std::find(inst.can.begin(), inst.can.end(), prim) == inst.can.end()) inst.can.push_back(prim);

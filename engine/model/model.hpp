@@ -178,6 +178,8 @@ struct Instance {
   std::vector<const Property*> properties;
   /// The initial value of every property; unknown where neither given nor defaulted.
   std::map<std::string, Value> values;
+  /// Where the instance gives a value itself (a default is at its property's declaration).
+  std::map<std::string, SourceRange> value_where;
   std::vector<const Primitive*> can;  ///< agents: what they perform (own and inherited)
   std::vector<const Emit*> emits;     ///< agents: own first, then inherited
   std::vector<Emit> own_emits;

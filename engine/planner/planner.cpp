@@ -1317,6 +1317,13 @@ class Search {
   // checker execute the plan; false if either fails.
   bool finish(PlanResult& out) {
     const Mark m = mark();
+    std::vector<Term> classes;
+    for (VarId v = 0; v < vars_.vars.size(); ++v) classes.push_back(resolve(Term::var(v)));
+    std::vector<std::pair<Term, Term>> distinct;
+    for (const auto& [a, b] : neq_) {
+      const Term ra = resolve(a), rb = resolve(b);
+      if (ra.is_var() || rb.is_var()) distinct.emplace_back(ra, rb);
+    }
     for (VarId v = 0; v < vars_.vars.size(); ++v) {
       Term r = resolve(Term::var(v));
       if (!r.is_var()) continue;
@@ -1345,6 +1352,8 @@ class Search {
       if (nearest_failure_.empty()) nearest_failure_ = "a complete plan failed the check: " + c.failure;
       return false;
     }
+    p.classes = std::move(classes);
+    p.distinct = std::move(distinct);
     out.plan = std::move(p);
     out.check = c;
     return true;

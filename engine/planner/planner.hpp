@@ -72,6 +72,12 @@ struct Plan {
   temporal::Network network;  ///< over steps (node i is step i), path-consistent
   VarSpace vars;
   std::vector<Term> values;  ///< every variable's binding at the end: a constant, or itself
+  /// Every variable's binding before the free ones were grounded: a constant, or the variable
+  /// that stands for its class (no condition chose an object for it); and the pairs of terms
+  /// the plan keeps apart (separations), as bound then. Translation binds the free classes
+  /// again for its agent.
+  std::vector<Term> classes;
+  std::vector<std::pair<Term, Term>> distinct;
 };
 
 struct PlanStats {

@@ -13,9 +13,18 @@ namespace aip::translate {
 using planner::ConstId;
 using planner::Term;
 
-namespace {
+std::string_view to_string(Rejection::Kind k) {
+  switch (k) {
+    case Rejection::Kind::capability: return "capability";
+    case Rejection::Kind::physical: return "physical";
+    case Rejection::Kind::binding: return "binding";
+    case Rejection::Kind::simultaneity: return "simultaneity";
+    case Rejection::Kind::functional: return "functional";
+    case Rejection::Kind::limit: return "limit";
+  }
+  return "?";
+}
 
-// The attributes some constraint's effect writes: conditions on them are functional.
 std::set<std::string> written_attributes(const model::Model& m) {
   std::set<std::string> out;
   for (const model::Characteristic& c : m.characteristics) {
@@ -29,6 +38,8 @@ std::set<std::string> written_attributes(const model::Model& m) {
   }
   return out;
 }
+
+namespace {
 
 bool reads_written(const model::Path& p, const std::set<std::string>& written) {
   return std::any_of(p.attrs.begin(), p.attrs.end(), [&](const std::string& a) { return written.count(a) > 0; });
@@ -46,8 +57,11 @@ std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::Wo
     if (!s.primitive) continue;
     const std::string call = planner::call_text(d, plan, s);
     if (std::find(agent.can.begin(), agent.can.end(), s.primitive) == agent.can.end()) {
-      out.push_back({static_cast<int>(i), fmt::format("{} cannot {}: it does not perform {}", agent.name, call, s.primitive->name),
-                     nullptr, nullptr});
+      Rejection r;
+      r.kind = Rejection::Kind::capability;
+      r.step = static_cast<int>(i);
+      r.message = fmt::format("{} cannot {}: it does not perform {}", agent.name, call, s.primitive->name);
+      out.push_back(std::move(r));
       continue;
     }
     std::vector<Term> args;
@@ -92,14 +106,25 @@ std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::Wo
           if (!lhs || !rhs || planner::satisfies(d.constants, *lhs, cond.op, *rhs)) continue;
           std::string compared = shown(cond.lhs, *lhs);
           if (!cond.rhs.attrs.empty()) compared += ", " + shown(cond.rhs, *rhs);
-          const model::Instance* object = nullptr;
-          if (const std::optional<ConstId> r = root(cond.lhs)) {
-            const model::Value& v = d.constants.value(*r);
-            if (v.kind == model::Value::Kind::object) object = v.object;
+          Rejection rej;
+          rej.kind = Rejection::Kind::physical;
+          rej.step = static_cast<int>(i);
+          rej.condition = &cond;
+          rej.message = fmt::format("{} cannot {}: {} fails ({})", agent.name, call, model::to_string(cond), compared);
+          // Which side is the agent's capacity and which the object's property.
+          for (const model::Path* side : {&cond.lhs, &cond.rhs}) {
+            if (side->attrs.empty()) continue;
+            if (side->root.kind == model::Term::Kind::self) {
+              rej.agent_property = side->attrs.front();
+            } else if (const std::optional<ConstId> r = root(*side); r && !rej.object) {
+              const model::Value& v = d.constants.value(*r);
+              if (v.kind == model::Value::Kind::object) {
+                rej.object = v.object;
+                rej.object_property = side->attrs.front();
+              }
+            }
           }
-          out.push_back({static_cast<int>(i),
-                         fmt::format("{} cannot {}: {} fails ({})", agent.name, call, model::to_string(cond), compared),
-                         &cond, object});
+          out.push_back(std::move(rej));
         }
       }
     }

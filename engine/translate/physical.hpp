@@ -7,6 +7,8 @@
 // what actions change (what the agent holds, where it is) are functional, checked elsewhere.
 #pragma once
 
+#include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -16,11 +18,28 @@ namespace aip::translate {
 
 /// One reason an agent cannot perform a plan.
 struct Rejection {
-  int step = 0;                                ///< the plan step
+  enum class Kind : std::uint8_t {
+    capability,    ///< the agent does not perform a primitive
+    physical,      ///< a property of an object against a capacity of the agent
+    binding,       ///< no object fits a plan variable
+    simultaneity,  ///< the plan needs more at one time than the agent has arms
+    functional,    ///< no order of the steps keeps the agent's state and the world's right
+    limit,         ///< a limit stopped the search
+  };
+  Kind kind = Kind::physical;
+  int step = -1;                               ///< the plan step, if one
+  int other = -1;                              ///< the step it conflicts with, if one
   std::string message;                         ///< `puma-560 cannot grasp(pump-27): ...`
   const model::Condition* condition = nullptr; ///< the agent's condition that fails, if any
   const model::Instance* object = nullptr;     ///< the object whose property it compares, if any
+  std::string object_property;                 ///< that property
+  std::string agent_property;                  ///< the agent's capacity it compares with, if any
 };
+
+[[nodiscard]] std::string_view to_string(Rejection::Kind k);
+
+/// The attributes some constraint's effect writes: conditions that read them are functional.
+[[nodiscard]] std::set<std::string> written_attributes(const model::Model& m);
 
 /// Every physical reason `agent` cannot perform `plan`'s primitive steps, in step order.
 [[nodiscard]] std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::World& world,

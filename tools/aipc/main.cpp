@@ -8,6 +8,7 @@
 #include "language_commands.hpp"
 #include "plan_commands.hpp"
 #include "temporal_commands.hpp"
+#include "translate_commands.hpp"
 
 int main(int argc, char** argv) {
   using aip::cli::Exit;
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   aip::cli::add_language_commands(app, driver, exit_code);
   aip::cli::add_temporal_commands(app, driver, exit_code);
   aip::cli::add_plan_commands(app, driver, exit_code);
+  aip::cli::add_translate_commands(app, driver, exit_code);
 
   try {
     app.parse(argc, argv);

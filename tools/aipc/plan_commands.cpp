@@ -303,20 +303,23 @@ std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, con
   return out + "}\n";
 }
 
-int plan(Driver& d, const PlanArgs& args) {
-  model::Model m = model::analyse(args.files, d.sources, d.diags, d.sema_options());
+}  // namespace
+
+int plan_problem(Driver& d, const std::vector<std::string>& files, const std::string& problem_name, Planned& out) {
+  out.model = std::make_unique<model::Model>(model::analyse(files, d.sources, d.diags, d.sema_options()));
+  model::Model& m = *out.model;
   if (d.failed_to_load() || d.diags.has_errors()) {
     d.flush_diagnostics();
     return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
   }
   const model::Problem* problem = nullptr;
-  if (!args.problem.empty()) {
-    problem = m.problem(args.problem);
+  if (!problem_name.empty()) {
+    problem = m.problem(problem_name);
     if (!problem) {
       std::vector<std::string> names;
       for (const model::Problem& p : m.problems) names.push_back(p.name);
-      if (auto s = support::closest(args.problem, names)) d.diags.report(diag::DiagId::plan_unknown_problem_suggest, {}, args.problem, *s);
-      else d.diags.report(diag::DiagId::plan_unknown_problem, {}, args.problem);
+      if (auto s = support::closest(problem_name, names)) d.diags.report(diag::DiagId::plan_unknown_problem_suggest, {}, problem_name, *s);
+      else d.diags.report(diag::DiagId::plan_unknown_problem, {}, problem_name);
     }
   } else if (m.problems.size() == 1) {
     problem = &m.problems.front();
@@ -331,12 +334,15 @@ int plan(Driver& d, const PlanArgs& args) {
     d.flush_diagnostics();
     return static_cast<int>(Exit::usage);
   }
-  planner::Domain domain(m);
-  planner::World world = planner::make_world(domain, *problem);
+  out.problem = problem;
+  out.domain = std::make_unique<planner::Domain>(m);
+  planner::Domain& domain = *out.domain;
+  out.world = planner::make_world(domain, *problem);
   planner::PlannerLimits limits;
   limits.max_nodes = d.options.max_search_nodes != 0 ? d.options.max_search_nodes : 20'000;
   limits.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(d.options.timeout_seconds * 1000));
-  planner::PlanResult r = planner::make_plan(domain, world, limits);
+  out.result = planner::make_plan(domain, out.world, limits);
+  const planner::PlanResult& r = out.result;
   if (r.status != planner::PlanResult::Status::found) {
     if (r.status == planner::PlanResult::Status::limit) {
       auto b = d.diags.report(diag::DiagId::plan_limit, problem->where, problem->name, r.limit, r.open);
@@ -348,6 +354,17 @@ int plan(Driver& d, const PlanArgs& args) {
     if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(domain, r, *problem)).c_str(), stderr);
     return static_cast<int>(r.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
   }
+  return -1;
+}
+
+namespace {
+
+int plan(Driver& d, const PlanArgs& args) {
+  Planned planned;
+  if (int code = plan_problem(d, args.files, args.problem, planned); code >= 0) return code;
+  const planner::Domain& domain = *planned.domain;
+  const planner::PlanResult& r = planned.result;
+  const model::Problem* problem = planned.problem;
   std::string out = args.explain            ? explain_text(domain, r, *problem)
                     : args.format == "json" ? plan_json(d, domain, r, *problem)
                     : args.format == "dot"  ? plan_dot(domain, r, *problem)

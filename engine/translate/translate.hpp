@@ -1,0 +1,99 @@
+// Plan translation (paper §3): one agent-independent plan made into the plan of one agent. The
+// plan's free variables are bound for the agent, the agent is matched against the objects
+// (physical validation), its functional constraints are integrated with the plan and checked by
+// simulating the world stage by stage (functional validation), and the agent-dependent network
+// is derived by one of the paper's two methods. The result is a schedule of the primitive steps
+// in stages, each stage's steps performed at the same time on different arms, or the agent's
+// rejection with every reason. docs/translation.md describes the semantics.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "aip/planner/planner.hpp"
+#include "aip/translate/physical.hpp"
+
+namespace aip::translate {
+
+/// How the agent-dependent network is derived (§3.2).
+enum class Method : std::uint8_t {
+  endpoint,  ///< begin- and end-sets level by level, then depth-first search for one ordering
+  closure,   ///< every primitive related to every other, then breadth-first search for all orderings
+};
+
+[[nodiscard]] std::string_view to_string(Method m);
+
+struct TranslateLimits {
+  std::uint64_t max_nodes = 200'000;   ///< partial orderings tried (both methods)
+  std::size_t max_orderings = 10'000;  ///< closure: complete orderings kept
+  std::size_t max_frontier = 20'000;   ///< closure: partial orderings kept at once (memory)
+  std::size_t max_candidates = 64;     ///< free-variable bindings tried, per variable
+};
+
+struct TranslateOptions {
+  Method method = Method::endpoint;
+  TranslateLimits limits;
+};
+
+/// A plan variable's object for this agent.
+struct Binding {
+  planner::VarId var = 0;
+  std::string name;                            ///< as the plan names it: `get-new.New`
+  planner::ConstId value = 0;                  ///< the object chosen
+  bool free = false;                           ///< no condition of the plan chose it: translation did
+  std::vector<planner::ConstId> alternatives;  ///< free: the other objects that fitted
+};
+
+/// A relation between two steps of the plan narrowed for the agent.
+struct Pruning {
+  int first = 0, second = 0;  ///< plan steps
+  temporal::Relation before, after;
+  std::string reason;
+};
+
+/// An ordering: stages of primitive steps (plan step indices), each performed at one time.
+using Ordering = std::vector<std::vector<int>>;
+
+struct TranslateStats {
+  std::uint64_t nodes = 0;      ///< partial orderings tried
+  std::uint64_t backtracks = 0;  ///< endpoint: orderings given up
+  std::size_t orderings = 0;    ///< closure: complete viable orderings found
+  double milliseconds = 0;
+};
+
+/// The agent-dependent plan, or the rejection.
+struct AgentPlan {
+  const model::Instance* agent = nullptr;
+  Method method = Method::endpoint;
+  bool accepted = false;
+  bool limit = false;                   ///< a limit stopped the search before a verdict
+  std::vector<Rejection> rejections;    ///< every reason, when rejected (and the limit, if hit)
+  planner::Plan plan;                   ///< the plan as bound for the agent
+  std::vector<Binding> bindings;
+  int capacity = 1;                     ///< arms that act at the same time
+  Ordering stages;                      ///< accepted: the schedule
+  std::vector<int> arm;                 ///< per plan step: the arm of a scheduled primitive, else -1
+  std::vector<std::pair<int, int>> span;  ///< per plan step: its first and last stage (-1 if none)
+  /// The agent-dependent network over the plan's steps: the plan's network with what the agent
+  /// cannot do pruned, and (closure) the primitive relations the viable orderings realise.
+  temporal::Network network;
+  std::vector<Pruning> pruned;
+  /// endpoint: per plan step, the primitives that can start and finish it (empty for primitives).
+  std::vector<std::vector<int>> begin_set, end_set;
+  std::vector<Ordering> orderings;  ///< closure: the viable orderings found, in breadth-first order
+  TranslateStats stats;
+};
+
+/// Translates `plan` (found for `world`) for `agent`.
+[[nodiscard]] AgentPlan translate(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
+                                  const model::Instance& agent, const TranslateOptions& options = {});
+
+/// The relations two intervals can have when they occupy stages [first1, last1] and
+/// [first2, last2] of an ordering: {<, m} when one ends in a stage before the other starts;
+/// overlapping relations otherwise, with the starts (and the ends) in one stage left unordered.
+[[nodiscard]] temporal::Relation span_relation(std::pair<int, int> a, std::pair<int, int> b);
+
+}  // namespace aip::translate

@@ -1,0 +1,278 @@
+// Translation of plans for agents: the shipped procedures for the shipped agents, the functional
+// checks on small made-up procedures, and the two methods against each other on generated
+// hierarchies.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "translate/support.hpp"
+
+namespace aip::translate {
+namespace {
+
+using testing::translate_shipped;
+using testing::translate_text;
+using testing::Translated;
+
+TranslateOptions with(Method m) {
+  TranslateOptions o;
+  o.method = m;
+  return o;
+}
+
+std::size_t widest_stage(const AgentPlan& r) {
+  std::size_t w = 0;
+  for (const auto& s : r.stages) w = std::max(w, s.size());
+  return w;
+}
+
+std::size_t steps_in(const AgentPlan& r) {
+  std::size_t n = 0;
+  for (const auto& s : r.stages) n += s.size();
+  return n;
+}
+
+TEST(Translate, TheHeavyPumpIsAcceptedForTheCrewAndRejectedForThePumaOnPayload) {
+  auto crew = translate_shipped("examples/replace-pump", "replace-pump-27-by-task", "crew.aip", "crew-expert");
+  EXPECT_TRUE(crew->result.accepted) << crew->reasons();
+  auto puma = translate_shipped("examples/replace-pump", "replace-pump-27-by-task", "puma-560.aip", "puma-560");
+  EXPECT_FALSE(puma->result.accepted);
+  EXPECT_TRUE(puma->says("puma-560 cannot grasp(pump-27): O?.mass <= self.payload fails (pump-27.mass = 14 kg, "
+                         "puma-560.payload = 2.5 kg)"))
+      << puma->reasons();
+  // The rejection points at both sides: the object and the agent's capacity.
+  const auto& rs = puma->result.rejections;
+  const auto it = std::find_if(rs.begin(), rs.end(), [](const Rejection& r) { return r.object_property == "mass"; });
+  ASSERT_NE(it, rs.end());
+  EXPECT_EQ(it->object->name, "pump-27");
+  EXPECT_EQ(it->agent_property, "payload");
+  EXPECT_EQ(it->kind, Rejection::Kind::physical);
+}
+
+TEST(Translate, TheOneArmedRobotIsResequencedAndTheTwoArmedOnesKeepSimultaneousSteps) {
+  for (const char* problem : {"replace-board-7"}) {
+    auto puma = translate_shipped("examples/replace-pcb", problem, "puma-560.aip", "puma-560");
+    ASSERT_TRUE(puma->result.accepted) << problem << "\n" << puma->reasons();
+    EXPECT_EQ(widest_stage(puma->result), 1U) << problem;  // one arm: one step at a time
+    EXPECT_FALSE(puma->result.pruned.empty()) << problem;  // relations allowing overlap narrowed
+    for (const auto& [file, agent] : std::vector<std::pair<std::string, std::string>>{{"dual-arm-robot.aip", "dual-arm-robot"},
+                                                                                       {"crew.aip", "crew-novice"}}) {
+      auto two = translate_shipped("examples/replace-pcb", problem, file, agent);
+      ASSERT_TRUE(two->result.accepted) << agent << "\n" << two->reasons();
+      EXPECT_EQ(widest_stage(two->result), 2U) << agent;
+      EXPECT_LT(two->result.stages.size(), puma->result.stages.size()) << agent;
+      EXPECT_EQ(steps_in(two->result), steps_in(puma->result));
+      // Steps at one time are on different arms.
+      for (const auto& stage : two->result.stages) {
+        if (stage.size() == 2) {
+          EXPECT_NE(two->result.arm[static_cast<std::size_t>(stage[0])], two->result.arm[static_cast<std::size_t>(stage[1])]);
+        }
+      }
+    }
+  }
+}
+
+TEST(Translate, TheTwoHandedUnitNeedsTwoHandsAndTheTwoBoltsMayBeWorkedAtOnce) {
+  auto puma = translate_shipped("examples/swap-oru", "swap-mbsu-1-by-task", "puma-560.aip", "puma-560");
+  EXPECT_FALSE(puma->result.accepted);
+  EXPECT_TRUE(puma->says("O?.hands-needed <= self.hands fails (mbsu-1.hands-needed = 2, puma-560.hands = 1)")) << puma->reasons();
+  auto crew = translate_shipped("examples/swap-oru", "swap-mbsu-1-by-task", "crew.aip", "crew-novice");
+  ASSERT_TRUE(crew->result.accepted) << crew->reasons();
+  // Grasping the unit takes both arms: nothing else is done in its stage.
+  const planner::Plan& p = crew->result.plan;
+  for (const auto& stage : crew->result.stages) {
+    for (int s : stage) {
+      const auto& st = p.steps[static_cast<std::size_t>(s)];
+      if (st.primitive && st.primitive->name == "grasp") {
+        EXPECT_EQ(stage.size(), 1U);
+      }
+    }
+  }
+}
+
+// The filter cover's small screws alone: a problem that needs nothing but them.
+const char* const screws = R"(import "examples/change-filter"
+problem loosen-bfe-screws {
+  goal { bfe-screw-1.fastened = no   bfe-screw-2.fastened = no }
+}
+)";
+
+TEST(Translate, SmallFastenersAreRejectedForTheGripperAndAcceptedForTheThreeFingeredHand) {
+  auto gripper = translate_text(std::string(screws) + "import \"agents/puma-560\"\n", "loosen-bfe-screws", "puma-560");
+  EXPECT_FALSE(gripper->result.accepted);
+  EXPECT_TRUE(gripper->says("O?.grip-width >= self.min-grip fails (bfe-screw-1.grip-width = 0.005 m, puma-560.min-grip = 0.01 m)"))
+      << gripper->reasons();
+  auto hand = translate_text(std::string(screws) + "import \"agents/dexterous-robot\"\n", "loosen-bfe-screws", "dexterous-robot");
+  EXPECT_TRUE(hand->result.accepted) << hand->reasons();
+}
+
+TEST(Translate, HoldingTheCoverAndTheFilterAtOnceNeedsTwoHands) {
+  // The goal-form filter change keeps the cover in hand while the filter is exchanged.
+  auto crew = translate_shipped("examples/change-filter", "change-bfe-3", "crew.aip", "crew-novice");
+  EXPECT_TRUE(crew->result.accepted) << crew->reasons();
+}
+
+// Small made-up procedures on light widgets, for the functional checks.
+const char* const widgets = R"(import "stdlib/objects"
+import "agents/puma-560"
+import "agents/dual-arm-robot"
+object bench : location { coordinates = (0 m, 0 m, 0 m) }
+object w1 : physical-object { location = bench   mass = 0.2 kg   grip-width = 20 mm }
+object w2 : physical-object { location = bench   mass = 0.2 kg   grip-width = 20 mm }
+)";
+
+TEST(Translate, SimulationCatchesAGraspWithNoHandFree) {
+  const std::string text = std::string(widgets) + R"(
+task take-both(A? : physical-object, B? : physical-object) {
+  first  : grasp(A?)
+  second : grasp(B?)
+  first [<, m] second
+}
+problem hold-two { perform take-both(w1, w2) }
+)";
+  auto one = translate_text(text, "hold-two", "puma-560");
+  EXPECT_FALSE(one->result.accepted);
+  EXPECT_TRUE(one->says("puma-560 cannot grasp(w2) then: self.holding = nil fails (puma-560.holding = w1 since grasp-")) << one->reasons();
+  ASSERT_FALSE(one->result.rejections.empty());
+  EXPECT_EQ(one->result.rejections.front().kind, Rejection::Kind::functional);
+  EXPECT_GE(one->result.rejections.front().other, 0);  // the step that still holds something
+  auto two = translate_text(text, "hold-two", "dual-arm-robot");
+  ASSERT_TRUE(two->result.accepted) << two->reasons();
+  const auto& st = two->result.stages;
+  ASSERT_EQ(st.size(), 2U);
+  EXPECT_NE(two->result.arm[static_cast<std::size_t>(st[0][0])], two->result.arm[static_cast<std::size_t>(st[1][0])]);
+}
+
+TEST(Translate, SimulationCatchesAReleaseWithNothingHeld) {
+  const std::string text = std::string(widgets) + R"(
+task let-go(O? : physical-object) { drop : release(O?) }
+problem drop-it {
+  init { w1.held = yes }
+  perform let-go(w1)
+}
+)";
+  for (Method m : {Method::endpoint, Method::closure}) {
+    auto t = translate_text(text, "drop-it", "puma-560", with(m));
+    EXPECT_FALSE(t->result.accepted);
+    EXPECT_TRUE(t->says("puma-560 cannot release(w1) then: self.holding = O? fails (puma-560.holding = nil)")) << t->reasons();
+  }
+}
+
+TEST(Translate, SimultaneityTheAgentLacksRejectsItAtTheLevelThatAsksForIt) {
+  const std::string text = std::string(widgets) + R"(
+task turn-both(A? : physical-object, B? : physical-object) {
+  one : rotate-cw(A?, 90 deg)
+  two : rotate-cw(B?, 90 deg)
+  one [=] two
+}
+problem together { perform turn-both(w1, w2) }
+)";
+  for (Method m : {Method::endpoint, Method::closure}) {
+    auto one = translate_text(text, "together", "puma-560", with(m));
+    EXPECT_FALSE(one->result.accepted);
+    ASSERT_FALSE(one->result.rejections.empty());
+    EXPECT_EQ(one->result.rejections.front().kind, Rejection::Kind::simultaneity);
+    EXPECT_TRUE(one->says("puma-560 has 1 arm: the plan needs")) << one->reasons();
+    auto two = translate_text(text, "together", "dual-arm-robot", with(m));
+    ASSERT_TRUE(two->result.accepted) << two->reasons();
+    ASSERT_EQ(two->result.stages.size(), 1U);
+    EXPECT_EQ(two->result.stages[0].size(), 2U);
+  }
+}
+
+TEST(Translate, SpanRelationsAreThoseOfIntervalsInStages) {
+  using temporal::Base;
+  using temporal::Relation;
+  const Relation before = Relation(Base::before) | Base::meets;
+  EXPECT_EQ(span_relation({0, 1}, {2, 3}), before);
+  EXPECT_EQ(span_relation({2, 3}, {0, 1}), before.converse());
+  EXPECT_EQ(span_relation({0, 2}, {1, 3}), Relation(Base::overlaps));
+  EXPECT_EQ(span_relation({1, 1}, {0, 2}), Relation(Base::during));
+  EXPECT_EQ(span_relation({0, 0}, {0, 0}), ~(before | before.converse()));  // one stage: any overlap
+  EXPECT_EQ(span_relation({0, 1}, {0, 2}), Relation(Base::starts) | Base::overlaps | Base::during);
+}
+
+// Generated hierarchies: closure enumerates every ordering, endpoint finds one, and it is among
+// closure's whenever closure finishes.
+std::string generated(std::mt19937& rng) {
+  const std::vector<std::string> relations{"<, m", "<, m", "", "", "=", "o", "d", "s, =", ">, mi"};
+  auto pick = [&](std::size_t n) { return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng)); };
+  std::string text = std::string(widgets) + "object w3 : physical-object { location = bench   mass = 0.2 kg   grip-width = 20 mm }\n";
+  text += "task hold(O? : physical-object) {\n  take : grasp(O?)\n  drop : release(O?)\n  take [<, m] drop\n}\n";
+  const std::vector<std::string> objects{"w1", "w2", "w3"};
+  std::string leaves;
+  std::vector<std::string> labels;
+  const std::size_t n = 2 + pick(3);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string label = fmt::format("s{}", i);
+    labels.push_back(label);
+    const std::string& o = objects[pick(objects.size())];
+    switch (pick(3)) {
+      case 0: leaves += fmt::format("  {} : hold({})\n", label, o); break;
+      case 1: leaves += fmt::format("  {} : rotate-cw({}, 90 deg)\n", label, o); break;
+      default: leaves += fmt::format("  {} : rotate-ccw({}, 90 deg)\n", label, o); break;
+    }
+  }
+  text += "task root() {\n" + leaves;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::string& r = relations[pick(relations.size())];
+    if (!r.empty()) text += fmt::format("  {} [{}] {}\n", labels[i], r, labels[i + 1]);
+  }
+  return text + "}\nproblem generated { perform root() }\n";
+}
+
+TEST(Translate, EndpointsOrderingIsAmongClosuresOnGeneratedHierarchies) {
+  std::mt19937 rng(7);
+  int compared = 0, accepted = 0;
+  for (int round = 0; round < 40; ++round) {
+    const std::string text = generated(rng);
+    auto l = planner::testing::load_text(text);
+    planner::Domain d(l->model);
+    const planner::World w = planner::make_world(d, *l->model.problem("generated"));
+    const planner::PlanResult plan = planner::make_plan(d, w);
+    if (plan.status != planner::PlanResult::Status::found) continue;  // inconsistent relations
+    for (const char* agent : {"puma-560", "dual-arm-robot"}) {
+      const model::Instance* a = l->model.instance(agent);
+      const AgentPlan closure = translate(d, w, plan.plan, *a, with(Method::closure));
+      if (closure.limit) continue;
+      const AgentPlan endpoint = translate(d, w, plan.plan, *a, with(Method::endpoint));
+      ++compared;
+      EXPECT_EQ(endpoint.accepted, !closure.orderings.empty()) << agent << "\n" << text;
+      if (!endpoint.accepted) continue;
+      ++accepted;
+      EXPECT_NE(std::find(closure.orderings.begin(), closure.orderings.end(), endpoint.stages), closure.orderings.end())
+          << agent << "\n" << text;
+      EXPECT_EQ(closure.orderings.front(), closure.stages);
+    }
+  }
+  EXPECT_GE(compared, 40);
+  EXPECT_GE(accepted, 20);
+}
+
+TEST(Translate, EveryShippedAgentOnEveryShippedProblemGetsAVerdictWithAReason) {
+  const std::vector<std::pair<std::string, std::string>> agents{{"puma-560.aip", "puma-560"}, {"dual-arm-robot.aip", "dual-arm-robot"},
+      {"dexterous-robot.aip", "dexterous-robot"}, {"crew.aip", "crew-novice"}, {"crew.aip", "crew-expert"}, {"simulator.aip", "simulator"}};
+  // problem → the agents expected to be accepted
+  const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> problems{
+      {"examples/replace-pcb", "replace-board-7", {"puma-560", "dual-arm-robot", "dexterous-robot", "crew-novice", "crew-expert", "simulator"}},
+      {"examples/replace-pump", "replace-pump-27-by-task", {"crew-novice", "crew-expert", "simulator"}},
+      {"examples/change-filter", "change-bfe-3", {"crew-novice", "crew-expert", "simulator"}},
+      {"examples/swap-oru", "swap-mbsu-1", {"crew-novice", "crew-expert", "simulator"}}};
+  for (const auto& [example, problem, expected] : problems) {
+    for (const auto& [file, agent] : agents) {
+      auto t = translate_shipped(example, problem, file, agent);
+      const bool want = std::find(expected.begin(), expected.end(), agent) != expected.end();
+      EXPECT_EQ(t->result.accepted, want) << problem << " " << agent << "\n" << t->reasons();
+      if (!want) {
+        EXPECT_FALSE(t->result.rejections.empty());
+        for (const Rejection& r : t->result.rejections) EXPECT_NE(r.message.find(agent), std::string::npos) << r.message;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aip::translate
