@@ -39,13 +39,9 @@ std::set<std::string> written_attributes(const model::Model& m) {
   return out;
 }
 
-namespace {
-
 bool reads_written(const model::Path& p, const std::set<std::string>& written) {
   return std::any_of(p.attrs.begin(), p.attrs.end(), [&](const std::string& a) { return written.count(a) > 0; });
 }
-
-}  // namespace
 
 std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
                                            const model::Instance& agent) {

@@ -41,6 +41,9 @@ struct Rejection {
 /// The attributes some constraint's effect writes: conditions that read them are functional.
 [[nodiscard]] std::set<std::string> written_attributes(const model::Model& m);
 
+/// True if the path reads one of `written`: a condition on it is functional.
+[[nodiscard]] bool reads_written(const model::Path& p, const std::set<std::string>& written);
+
 /// Every physical reason `agent` cannot perform `plan`'s primitive steps, in step order.
 [[nodiscard]] std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::World& world,
                                                          const planner::Plan& plan, const model::Instance& agent);

@@ -133,6 +133,9 @@ struct Failure {
   int step = -1, other = -1;
   std::string message;
   const model::Condition* condition = nullptr;
+  bool reason = true;  ///< false: a stage the search should not have built, no reason to give
+
+  static Failure not_ready(int step = -1) { return {Rejection::Kind::functional, step, -1, {}, nullptr, false}; }
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -258,9 +261,6 @@ class Translator {
   void model_steps() {
     const model::Instance& agent = *out_.agent;
     const std::set<std::string> written = written_attributes(d_.model);
-    auto reads_written = [&](const model::Path& p) {
-      return std::any_of(p.attrs.begin(), p.attrs.end(), [&](const std::string& a) { return written.count(a) > 0; });
-    };
     const planner::GroundPlan g = planner::ground(d_, plan_, &goals_);
     steps_.resize(plan_.steps.size());
     const ConstId self = d_.constants.object(&agent);
@@ -322,7 +322,7 @@ class Translator {
           };
           for (const auto* block : {&k.conditions.subgoals, &k.conditions.preconditions}) {
             for (const model::Condition& cond : *block) {
-              if (!reads_written(cond.lhs) && !reads_written(cond.rhs)) continue;  // physical: checked already
+              if (!reads_written(cond.lhs, written) && !reads_written(cond.rhs, written)) continue;  // physical: checked already
               m.agent_conditions.push_back({&cond, rooted(cond.lhs), rooted(cond.rhs)});
             }
           }
@@ -332,7 +332,9 @@ class Translator {
         }
       }
     }
-    // Ancestors, nearest first.
+    // Subtasks by parent (index parent + 1: the top steps first), and ancestors, nearest first.
+    children_.assign(plan_.steps.size() + 1, {});
+    for (std::size_t i = 2; i < plan_.steps.size(); ++i) children_[static_cast<std::size_t>(plan_.steps[i].parent + 1)].push_back(static_cast<int>(i));
     ancestors_.resize(plan_.steps.size());
     for (std::size_t i = 2; i < plan_.steps.size(); ++i) {
       for (int p = plan_.steps[i].parent, guard = 0; p >= 0 && guard < 100'000; p = plan_.steps[static_cast<std::size_t>(p)].parent, ++guard) {
@@ -358,22 +360,33 @@ class Translator {
   // ----------------------------------------------------------------------------------------------
   // The agent-dependent network
 
+  // The parents (-1: the top), deepest first: the order in which the paper's method works up
+  // from the level above the primitives.
+  std::vector<int> levels() const {
+    std::vector<int> out;
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      if (!children_[i].empty()) out.push_back(static_cast<int>(i) - 1);
+    }
+    auto depth = [&](int t) { return t < 0 ? 0 : ancestors_[static_cast<std::size_t>(t)].size() + 1; };
+    std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return depth(a) > depth(b); });
+    return out;
+  }
+
+  const std::vector<int>& children(int parent) const { return children_[static_cast<std::size_t>(parent + 1)]; }
+
   // begin- and end-sets, from the primitives up: the subtasks that can start (finish) a task and,
   // for a higher-level subtask, its own sets.
   void endpoint_sets() {
     const std::size_t n = plan_.steps.size();
     out_.begin_set.assign(n, {});
     out_.end_set.assign(n, {});
-    std::vector<std::size_t> order;
-    for (std::size_t i = 2; i < n; ++i) {
-      if (plan_.steps[i].task) order.push_back(i);
-    }
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ancestors_[a].size() > ancestors_[b].size(); });
     const Relation starts = Relation(Base::starts) | Base::equal, finishes = Relation(Base::finishes) | Base::equal;
-    for (std::size_t t : order) {
-      for (std::size_t c = 2; c < n; ++c) {
-        if (plan_.steps[c].parent != static_cast<int>(t)) continue;
-        const Relation r = rel(static_cast<int>(c), static_cast<int>(t));
+    for (int parent : levels()) {
+      if (parent < 0) continue;
+      const auto t = static_cast<std::size_t>(parent);
+      for (int child : children(parent)) {
+        const auto c = static_cast<std::size_t>(child);
+        const Relation r = rel(child, parent);
         auto add = [&](std::vector<int>& into, const std::vector<int>& from) {
           if (plan_.steps[c].primitive) into.push_back(static_cast<int>(c));
           else into.insert(into.end(), from.begin(), from.end());
@@ -391,19 +404,11 @@ class Translator {
     if (out_.capacity > 1) return true;
     const Relation together = Relation(Base::starts) | Base::started_by | Base::finishes | Base::finished_by | Base::equal;
     const Relation within = Relation(Base::during);
-    std::map<int, std::vector<int>> children;  // parent (-1: the top) → its subtasks
-    for (std::size_t i = 2; i < plan_.steps.size(); ++i) children[plan_.steps[i].parent].push_back(static_cast<int>(i));
-    std::vector<std::pair<int, const std::vector<int>*>> levels;
-    for (const auto& [parent, kids] : children) levels.emplace_back(parent, &kids);
-    std::sort(levels.begin(), levels.end(), [&](const auto& a, const auto& b) {
-      const std::size_t da = a.first < 0 ? 0 : ancestors_[static_cast<std::size_t>(a.first)].size() + 1;
-      const std::size_t db = b.first < 0 ? 0 : ancestors_[static_cast<std::size_t>(b.first)].size() + 1;
-      return da != db ? da > db : a.first < b.first;
-    });
-    for (const auto& [parent, kids] : levels) {
-      for (std::size_t i = 0; i < kids->size(); ++i) {
-        for (std::size_t j = i + 1; j < kids->size(); ++j) {
-          const int x = (*kids)[i], y = (*kids)[j];
+    for (int parent : levels()) {
+      const std::vector<int>& kids = children(parent);
+      for (std::size_t i = 0; i < kids.size(); ++i) {
+        for (std::size_t j = i + 1; j < kids.size(); ++j) {
+          const int x = kids[i], y = kids[j];
           const bool px = plan_.steps[static_cast<std::size_t>(x)].primitive != nullptr;
           const bool py = plan_.steps[static_cast<std::size_t>(y)].primitive != nullptr;
           Relation keep = ~together;
@@ -483,9 +488,7 @@ class Translator {
     p.span.assign(plan_.steps.size(), {-1, -1});
     p.arms.assign(n, {});
     for (std::size_t a = 0; a < n; ++a) {
-      for (std::size_t b = 0; b < n; ++b) {
-        if (a != b && cannot_follow(primitives_[a], primitives_[b])) ++p.pending[a];
-      }
+      p.pending[a] = static_cast<int>(blockers_[a].size());
       for (int t : ancestors_[static_cast<std::size_t>(primitives_[a])]) ++p.remaining[static_cast<std::size_t>(t)];
     }
     return p;
@@ -497,9 +500,12 @@ class Translator {
   void precompute() {
     const std::size_t n = primitives_.size();
     blocks_.assign(n, {});
+    blockers_.assign(n, {});
     for (std::size_t a = 0; a < n; ++a) {
       for (std::size_t b = 0; b < n; ++b) {
-        if (a != b && cannot_follow(primitives_[a], primitives_[b])) blocks_[b].push_back(static_cast<int>(a));
+        if (a == b || !cannot_follow(primitives_[a], primitives_[b])) continue;
+        blocks_[b].push_back(static_cast<int>(a));
+        blockers_[a].push_back(static_cast<int>(b));
       }
     }
     // The constraints between steps that primitives' stages do not settle by themselves: those
@@ -529,11 +535,8 @@ class Translator {
   std::vector<int> partners(const Progress& p, int a) const {
     std::vector<int> out;
     if (p.pending[static_cast<std::size_t>(a)] == 0) return out;
-    for (std::size_t b = 0; b < primitives_.size(); ++b) {
-      if (static_cast<int>(b) != a && !p.scheduled[b] &&
-          cannot_follow(primitives_[static_cast<std::size_t>(a)], primitives_[b])) {
-        out.push_back(static_cast<int>(b));
-      }
+    for (int b : blockers_[static_cast<std::size_t>(a)]) {
+      if (!p.scheduled[static_cast<std::size_t>(b)]) out.push_back(b);
     }
     return out;
   }
@@ -544,14 +547,14 @@ class Translator {
                                      std::vector<std::vector<int>>* arms = nullptr) const {
     int hands = 0;
     for (int a : stage) hands += steps_[static_cast<std::size_t>(primitives_[static_cast<std::size_t>(a)])].hands;
-    if (hands > out_.capacity) return Failure{Rejection::Kind::simultaneity, -1, -1, "not ready", nullptr};
+    if (hands > out_.capacity) return Failure::not_ready();
     for (int a : stage) {
       int inside = 0;
       for (int b : stage) {
         if (b != a && cannot_follow(primitives_[static_cast<std::size_t>(a)], primitives_[static_cast<std::size_t>(b)])) ++inside;
       }
       if (p.scheduled[static_cast<std::size_t>(a)] || p.pending[static_cast<std::size_t>(a)] != inside) {
-        return Failure{Rejection::Kind::functional, primitives_[static_cast<std::size_t>(a)], -1, "not ready", nullptr};
+        return Failure::not_ready(primitives_[static_cast<std::size_t>(a)]);
       }
       for (int b : stage) {
         if (b <= a) continue;
@@ -574,7 +577,7 @@ class Translator {
       std::optional<Failure> first;
       for (int arm : arm_preference(p, x)) {
         if (busy[static_cast<std::size_t>(arm)]) continue;
-        if (auto f = conditions_hold(p.world, x, nullptr, per_arm_.empty() ? -1 : arm)) {
+        if (auto f = conditions_hold(p.world, x, nullptr, arm)) {
           if (!first) first = f;
           continue;
         }
@@ -584,7 +587,7 @@ class Translator {
       }
       if (static_cast<int>(mine.size()) < steps_[static_cast<std::size_t>(x)].hands) {
         if (first && out_.capacity > 1 && !per_arm_.empty() && first->condition) first->message += " on every free arm";
-        return first ? first : Failure{Rejection::Kind::simultaneity, x, -1, "not ready", nullptr};
+        return first ? first : Failure::not_ready(x);
       }
       chosen.push_back(std::move(mine));
     }
@@ -608,7 +611,7 @@ class Translator {
             }
           }
           for (int arm : chosen[i]) {
-            if (auto f = conditions_hold(p.world, x, &writes[j], per_arm_.empty() ? -1 : arm)) {
+            if (auto f = conditions_hold(p.world, x, &writes[j], arm)) {
               f->other = y;
               f->message += fmt::format(", once {} is done at the same time", name(y));
               return f;
@@ -847,7 +850,7 @@ class Translator {
 
   // The deepest failure seen: the reason given when no ordering is found.
   void note_failure(const Progress& p, const Failure& f) {
-    if (f.message == "not ready") return;
+    if (!f.reason) return;
     // Two steps tried together that cannot be: a choice of the search, not a reason, unless
     // nothing else is found.
     if (f.kind == Rejection::Kind::simultaneity) {
@@ -924,21 +927,13 @@ class Translator {
     stack.push_back({candidates(p), 0, {}, false});
     const auto deadline_nodes = options_.limits.max_nodes;
     while (!stack.empty()) {
-      if (p.done == primitives_.size()) {
-        if (auto g = goal_holds(p)) {
-          note_failure(p, *g);
-        } else {
-          accept(p);
-          return;
-        }
-      }
       Frame& top = stack.back();
       if (top.applied) {
         revert(p, top.undo);
         top.applied = false;
         ++out_.stats.backtracks;
       }
-      if (p.done == primitives_.size() || top.next >= top.options.size()) {
+      if (top.next >= top.options.size()) {
         stack.pop_back();
         continue;
       }
@@ -953,7 +948,15 @@ class Translator {
         continue;
       }
       Undo u;
-      if (auto f = apply(p, stage, arms, &u)) {
+      std::optional<Failure> f = apply(p, stage, arms, &u);
+      if (!f && p.done == primitives_.size()) {
+        f = goal_holds(p);
+        if (!f) {
+          accept(p);
+          return;
+        }
+      }
+      if (f) {
         note_failure(p, *f);
         revert(p, u);
         continue;
@@ -1119,6 +1122,8 @@ class Translator {
   std::vector<int> primitives_;              ///< plan steps of the primitives, in plan order
   std::vector<std::vector<int>> ancestors_;  ///< per plan step, nearest first
   std::vector<std::vector<int>> blocks_;     ///< per primitive b: the primitives a that b cannot follow
+  std::vector<std::vector<int>> blockers_;   ///< per primitive a: the primitives b that cannot follow it
+  std::vector<std::vector<int>> children_;   ///< per plan step + 1 (0: the top): its subtasks
   std::vector<std::vector<int>> constraints_;
   std::vector<temporal::Edge> changed_;
   std::set<Symbol> per_arm_;           ///< agent properties each arm has its own of
