@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "aip/support/file.hpp"
 
 namespace aip::cli {
@@ -47,6 +49,13 @@ model::SemaOptions Driver::sema_options() const {
   o.max_input_bytes = options.max_input_bytes;
   o.temporal_limits = search_limits();
   return o;
+}
+
+std::string Driver::position(const diag::SourceRange& where) const {
+  if (!where.valid() || where.file >= sources.size()) return {};
+  const diag::SourceFile& f = sources.file(where.file);
+  const diag::LineCol at = f.position(where.begin);
+  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
 }
 
 std::string installed_root() { return support::data_root(AIP_SOURCE_DIR); }

@@ -62,6 +62,8 @@ class Driver {
   /// Writes a command's output to -o FILE (atomically) or standard output. False on failure
   /// (reported as a diagnostic).
   bool emit(const std::string& text);
+  /// `file:line:col` of where a range starts; empty for a range of no file.
+  [[nodiscard]] std::string position(const diag::SourceRange& where) const;
   /// The exit code for a run whose inputs loaded: data_error if any error was reported.
   [[nodiscard]] bool failed_to_load() const { return load_failed_; }
 

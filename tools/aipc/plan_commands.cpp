@@ -182,11 +182,7 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
 
 // Where a step's task or primitive is declared, as `file:line:col`.
 std::string declared_at(const Driver& d, const planner::PlanStep& s) {
-  const diag::SourceRange where = s.task ? s.task->where : s.primitive ? s.primitive->where : diag::SourceRange{};
-  if (!where.valid() || where.file >= d.sources.size()) return {};
-  const diag::SourceFile& f = d.sources.file(where.file);
-  const diag::LineCol at = f.position(where.begin);
-  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
+  return d.position(s.task ? s.task->where : s.primitive ? s.primitive->where : diag::SourceRange{});
 }
 
 // The plan for programs: every step (with its parent, bindings and where its task is declared),

@@ -86,13 +86,6 @@ diag::SourceRange origin(const planner::Plan& p, int s) {
   return st.task ? st.task->where : st.primitive ? st.primitive->where : diag::SourceRange{};
 }
 
-std::string position(const Driver& d, const diag::SourceRange& where) {
-  if (!where.valid() || where.file >= d.sources.size()) return {};
-  const diag::SourceFile& f = d.sources.file(where.file);
-  const diag::LineCol at = f.position(where.begin);
-  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
-}
-
 std::string value_text(const planner::Domain& d, planner::ConstId c) { return model::to_string(d.constants.value(c)); }
 
 // Where an instance's property gets its value: the instance's own line, or the default's.
@@ -172,7 +165,7 @@ std::string translation_text(const Driver& drv, const Planned& pl, const transla
       const std::string part = within(p, s);
       out += fmt::format("  {:>3}  arm {}  {:<40} {}{}  {}\n", k == 0 ? stage_label(static_cast<int>(i)) : "",
                          r.arm[static_cast<std::size_t>(s)] + 1, planner::call_text(d, p, p.steps[static_cast<std::size_t>(s)]),
-                         p.steps[static_cast<std::size_t>(s)].name, part.empty() ? "" : " (" + part + ")", position(drv, origin(p, s)));
+                         p.steps[static_cast<std::size_t>(s)].name, part.empty() ? "" : " (" + part + ")", drv.position(origin(p, s)));
     }
   }
   if (!r.pruned.empty() && !drv.options.verbose) {
@@ -216,7 +209,7 @@ nlohmann::ordered_json translation_json(const Driver& drv, const Planned& pl, co
                     {"call", planner::call_text(d, p, ps)},
                     {"arm", r.arm[static_cast<std::size_t>(s)] + 1},
                     {"within", within(p, s)},
-                    {"source", position(drv, origin(p, s))}});
+                    {"source", drv.position(origin(p, s))}});
     }
     stages.push_back(std::move(st));
   }
@@ -250,7 +243,7 @@ nlohmann::ordered_json translation_json(const Driver& drv, const Planned& pl, co
     rejections.push_back({{"kind", std::string(translate::to_string(x.kind))},
                           {"message", x.message},
                           {"step", x.step >= 0 ? nlohmann::ordered_json(p.steps[static_cast<std::size_t>(x.step)].name) : nullptr},
-                          {"source", x.step >= 0 ? position(drv, origin(p, x.step)) : ""}});
+                          {"source", x.step >= 0 ? drv.position(origin(p, x.step)) : ""}});
   }
   j["rejections"] = std::move(rejections);
   j["search"] = {{"nodes", r.stats.nodes}, {"backtracks", r.stats.backtracks}};
