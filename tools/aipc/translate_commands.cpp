@@ -136,14 +136,21 @@ std::string within(const planner::Plan& p, int s) {
   return out;
 }
 
+// The schedule's size: its steps, and the stages with more than one.
+struct ScheduleSize {
+  std::size_t steps = 0, concurrent = 0;
+  explicit ScheduleSize(const translate::AgentPlan& r) {
+    for (const auto& stage : r.stages) {
+      steps += stage.size();
+      concurrent += stage.size() > 1 ? 1 : 0;
+    }
+  }
+};
+
 std::string translation_text(const Driver& drv, const Planned& pl, const translate::AgentPlan& r) {
   const planner::Domain& d = *pl.domain;
   const planner::Plan& p = r.plan;
-  std::size_t primitives = 0, concurrent = 0;
-  for (const auto& stage : r.stages) {
-    primitives += stage.size();
-    concurrent += stage.size() > 1 ? 1 : 0;
-  }
+  const auto [primitives, concurrent] = ScheduleSize(r);
   std::string out = fmt::format("translation of {} for {} ({} method): accepted, {} primitive steps in {} stages, {} arm{}",
                                 pl.problem->name, r.agent->name, translate::to_string(r.method), primitives, r.stages.size(),
                                 r.capacity, r.capacity == 1 ? "" : "s");
@@ -355,11 +362,7 @@ int agents_command(Driver& d, const TranslateArgs& args) {
   bool any = false;
   for (const model::Instance* a : agents) {
     const translate::AgentPlan r = translate::translate(*pl.domain, pl.world, pl.result.plan, *a, o);
-    std::size_t steps = 0, concurrent = 0;
-    for (const auto& stage : r.stages) {
-      steps += stage.size();
-      concurrent += stage.size() > 1 ? 1 : 0;
-    }
+    const auto [steps, concurrent] = ScheduleSize(r);
     any = any || r.accepted;
     const std::string verdict = r.accepted ? "accepted" : r.limit ? "unknown" : "rejected";
     std::string reason;
