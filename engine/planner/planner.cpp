@@ -929,11 +929,23 @@ class Search {
   // the fewest ways to achieve it (least-cost flaw repair: a forced or impossible choice is
   // made before any free one, so an early binding does not pick among objects blindly), the
   // newest of equals, which finishes the work around one step before starting another.
+  // A threat that exists only because variables may still name the same object waits until
+  // the open conditions are worked on (delayed separable threats): their bindings usually
+  // make it moot, and resolving it early would order steps for a clash that never happens
+  // (`release(board-7)` put after `release(New?)` while New? could still be board-7).
   Flaw select() {
+    std::optional<std::size_t> separable;
     for (std::size_t i = 0; i < threats_.size(); ++i) {
       if (threats_[i].done) continue;
-      if (threat_effect(threats_[i]) < 0) {
+      const int e = threat_effect(threats_[i]);
+      if (e < 0) {
         set_threat_done(i);  // no longer possible: orders and bindings only narrow
+        continue;
+      }
+      const Threat& th = threats_[i];
+      const Fluent& written = steps_[static_cast<std::size_t>(th.step)].effects[static_cast<std::size_t>(e)].fluent;
+      if (!necessarily_same(written, links_[static_cast<std::size_t>(th.link)].condition.fluent)) {
+        if (!separable) separable = i;
         continue;
       }
       return {Flaw::Kind::threat, i};
@@ -951,6 +963,7 @@ class Search {
       }
     }
     if (best && best_count != deferred) return {Flaw::Kind::open, *best};
+    if (separable) return {Flaw::Kind::threat, *separable};
     // Clashes once every condition that can be worked on is: the links and threat resolutions
     // decide most of them, and an order chosen before them is a guess.
     for (std::size_t i = 0; i < clashes_.size(); ++i) {

@@ -282,6 +282,19 @@ TEST(Planner, ThePerformedTaskIsTheRootOfTheHierarchy) {
   ASSERT_EQ(remove.size(), 1U);
   EXPECT_FALSE(within(rel(plan, fetch[0], remove[0]), before_or_meets));
   EXPECT_FALSE(within(rel(plan, remove[0], fetch[0]), before_or_meets));
+  // Releasing the old board threatens holding the new one only while the new one could be the
+  // old one: the threat waits for the binding, which makes it moot, so neither release is put
+  // after the other and the old board may be let go before the new one is taken (as a
+  // one-handed agent must).
+  EXPECT_TRUE(plan.resolutions.empty());
+  std::vector<int> releases = steps_called(plan, "release"), grasps = steps_called(plan, "grasp");
+  ASSERT_EQ(releases.size(), 2U);
+  ASSERT_EQ(grasps.size(), 2U);
+  const int old_release = call_text(*p.domain, plan, plan.steps[static_cast<std::size_t>(releases[0])]) == "release(board-7)"
+                              ? releases[0] : releases[1];
+  const int new_grasp = call_text(*p.domain, plan, plan.steps[static_cast<std::size_t>(grasps[0])]) == "grasp(board-7)"
+                            ? grasps[1] : grasps[0];
+  EXPECT_FALSE((rel(plan, old_release, new_grasp) & before_or_meets).is_empty());
 }
 
 TEST(Planner, TheShippedProblemsPlanAndCheck) {

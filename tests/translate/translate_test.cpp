@@ -255,12 +255,19 @@ TEST(Translate, EndpointsOrderingIsAmongClosuresOnGeneratedHierarchies) {
 TEST(Translate, EveryShippedAgentOnEveryShippedProblemGetsAVerdictWithAReason) {
   const std::vector<std::pair<std::string, std::string>> agents{{"puma-560.aip", "puma-560"}, {"dual-arm-robot.aip", "dual-arm-robot"},
       {"dexterous-robot.aip", "dexterous-robot"}, {"crew.aip", "crew-novice"}, {"crew.aip", "crew-expert"}, {"simulator.aip", "simulator"}};
+  const std::vector<std::string> every{"puma-560", "dual-arm-robot", "dexterous-robot", "crew-novice", "crew-expert", "simulator"};
   // problem → the agents expected to be accepted
   const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> problems{
-      {"examples/replace-pcb", "replace-board-7", {"puma-560", "dual-arm-robot", "dexterous-robot", "crew-novice", "crew-expert", "simulator"}},
+      {"examples/replace-pcb", "replace-board-7", every},
+      {"examples/replace-pcb", "replace-board-7-by-task", every},
+      {"examples/replace-pcb", "replace-board-7-rack-off", every},
+      {"examples/replace-pcb", "replace-boards-2-and-7", every},
+      {"examples/replace-pump", "replace-pump-27", {"crew-novice", "crew-expert", "simulator"}},
       {"examples/replace-pump", "replace-pump-27-by-task", {"crew-novice", "crew-expert", "simulator"}},
       {"examples/change-filter", "change-bfe-3", {"crew-novice", "crew-expert", "simulator"}},
-      {"examples/swap-oru", "swap-mbsu-1", {"crew-novice", "crew-expert", "simulator"}}};
+      {"examples/change-filter", "change-bfe-3-by-task", {"crew-novice", "crew-expert", "simulator"}},
+      {"examples/swap-oru", "swap-mbsu-1", {"crew-novice", "crew-expert", "simulator"}},
+      {"examples/swap-oru", "swap-mbsu-1-by-task", {"crew-novice", "crew-expert", "simulator"}}};
   for (const auto& [example, problem, expected] : problems) {
     for (const auto& [file, agent] : agents) {
       auto t = translate_shipped(example, problem, file, agent);

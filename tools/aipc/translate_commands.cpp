@@ -2,6 +2,7 @@
 #include "translate_commands.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -327,9 +328,12 @@ int translate_command(Driver& d, const TranslateArgs& args) {
     return static_cast<int>(Exit::usage);
   }
   const translate::AgentPlan r = translate::translate(*pl.domain, pl.world, pl.result.plan, *agent, options_of(d, args));
+  const std::string stats = fmt::format("translation: {} partial orderings, {} backtracks, {:.1f} ms\n", r.stats.nodes,
+                                        r.stats.backtracks, r.stats.milliseconds);
   if (!r.accepted) {
     report_rejection(d, pl, r);
     d.flush_diagnostics();
+    if (d.options.verbose) std::fputs(stats.c_str(), stderr);
     if (args.format == "json") (void)d.emit(translation_json(d, pl, r).dump(2) + "\n");
     return static_cast<int>(r.limit ? Exit::undecided : Exit::negative);
   }
@@ -337,10 +341,7 @@ int translate_command(Driver& d, const TranslateArgs& args) {
   std::string out = args.format == "json"  ? translation_json(d, pl, r).dump(2) + "\n"
                     : args.format == "dot" ? translation_dot(pl, r)
                                            : translation_text(d, pl, r);
-  if (d.options.verbose) {
-    out += fmt::format("translation: {} partial orderings, {} backtracks, {:.1f} ms\n", r.stats.nodes, r.stats.backtracks,
-                       r.stats.milliseconds);
-  }
+  if (d.options.verbose) out += stats;
   const bool written = d.emit(out);
   d.flush_diagnostics();
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
