@@ -1011,7 +1011,8 @@ class Translator {
         if (!first) first = p;
         if (out_.orderings.size() < options_.limits.max_orderings) out_.orderings.push_back(p.stages);
         else {
-          limit_reached(fmt::format("more than {} viable orderings (raise the limit with --max-orderings)", options_.limits.max_orderings));
+          limit_reached(fmt::format("more viable orderings than the limit of {} (raise it with --max-orderings)",
+                                      options_.limits.max_orderings));
           break;
         }
         continue;

@@ -101,7 +101,9 @@ void report_rejection(Driver& drv, const Planned& pl, const translate::AgentPlan
   const planner::Plan& p = r.plan;
   for (const translate::Rejection& x : r.rejections) {
     if (x.kind == translate::Rejection::Kind::limit) {
-      drv.diags.report(diag::DiagId::translate_limit, pl.problem->where, pl.problem->name, r.agent->name, x.message);
+      // An accepted closure that stopped early has a valid schedule: the list is what is short.
+      drv.diags.report(r.accepted ? diag::DiagId::translate_incomplete : diag::DiagId::translate_limit, pl.problem->where,
+                       pl.problem->name, r.agent->name, x.message);
       continue;
     }
     const diag::SourceRange at = x.step >= 0 ? origin(p, x.step) : pl.problem->where;
