@@ -1,6 +1,6 @@
 # libaip: the engine. Public headers are included as <aip/STAGE/...>; in the build tree an include
 # folder of links maps aip/STAGE onto engine/STAGE, and installation copies them to the same names.
-set(AIP_STAGES diag support temporal model planner translate)
+set(AIP_STAGES diag support temporal model planner translate codegen)
 set(AIP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${AIP_INCLUDE_ROOT}/aip)
 foreach(stage IN LISTS AIP_STAGES)
@@ -36,6 +36,11 @@ add_library(aip
   planner/planner.cpp
   translate/physical.cpp
   translate/translate.cpp
+  codegen/registry.cpp
+  codegen/trace.cpp
+  codegen/json/json.cpp
+  codegen/dot/dot.cpp
+  codegen/english/english.cpp
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp

@@ -22,3 +22,10 @@ add_test(NAME docs.language_examples
                  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc_examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.cmake)
 set_tests_properties(docs.language_examples PROPERTIES LABELS "cli;docs")
+
+# Every Graphviz output of the golden cases renders.
+find_program(DOT_EXECUTABLE dot REQUIRED)
+add_test(NAME aipc.dot_outputs_render
+         COMMAND ${CMAKE_COMMAND} -DDOT=${DOT_EXECUTABLE} -DCASES=${CMAKE_CURRENT_SOURCE_DIR}/aipc
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/render_dot.cmake)
+set_tests_properties(aipc.dot_outputs_render PROPERTIES LABELS "cli;golden")

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "aip/codegen/trace.hpp"
 #include "aip/support/file.hpp"
 
 namespace aip::cli {
@@ -51,12 +52,7 @@ model::SemaOptions Driver::sema_options() const {
   return o;
 }
 
-std::string Driver::position(const diag::SourceRange& where) const {
-  if (!where.valid() || where.file >= sources.size()) return {};
-  const diag::SourceFile& f = sources.file(where.file);
-  const diag::LineCol at = f.position(where.begin);
-  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
-}
+std::string Driver::position(const diag::SourceRange& where) const { return codegen::position(sources, where); }
 
 std::string installed_root() { return support::data_root(AIP_SOURCE_DIR); }
 

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "aip/version.hpp"
+#include "compile_commands.hpp"
 #include "driver.hpp"
 #include "language_commands.hpp"
 #include "plan_commands.hpp"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   aip::cli::add_temporal_commands(app, driver, exit_code);
   aip::cli::add_plan_commands(app, driver, exit_code);
   aip::cli::add_translate_commands(app, driver, exit_code);
+  aip::cli::add_compile_commands(app, driver, exit_code);
 
   try {
     app.parse(argc, argv);

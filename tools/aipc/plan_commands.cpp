@@ -13,7 +13,9 @@
 #include "aip/model/sema.hpp"
 #include "aip/planner/planner.hpp"
 #include "aip/support/suggest.hpp"
-#include "aip/temporal/dot.hpp"
+#include "aip/codegen/dot/dot.hpp"
+#include "aip/codegen/json/json.hpp"
+#include "aip/codegen/trace.hpp"
 
 namespace aip::cli {
 
@@ -24,20 +26,6 @@ struct PlanArgs {
   std::string problem;
   std::string format = "text";
   bool explain = false;
-};
-
-// The plan's hierarchy: the top steps (those of no higher-level step) and each step's subtasks,
-// in plan order. Steps 0 and 1 (the initial state and the goal) are in neither.
-struct Hierarchy {
-  std::vector<int> top;
-  std::vector<std::vector<int>> children;
-
-  explicit Hierarchy(const planner::Plan& p) : children(p.steps.size()) {
-    for (std::size_t i = 2; i < p.steps.size(); ++i) {
-      const int parent = p.steps[i].parent;
-      (parent < 0 ? top : children[static_cast<std::size_t>(parent)]).push_back(static_cast<int>(i));
-    }
-  }
 };
 
 // What step `s`'s effect `e` writes: `o2.a = no`.
@@ -58,7 +46,7 @@ std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, co
                      p.resolutions.size());
   out += p.interferences.empty() ? "\n" : fmt::format(", {} conflicting writes kept apart\n", p.interferences.size());
   for (const std::string& o : r.open_conditions) out += "  open: " + o + "\n";
-  const Hierarchy h(p);
+  const codegen::Hierarchy h(p);
   const std::vector<int>& top = h.top;
   const std::vector<std::vector<int>>& children = h.children;
   auto siblings = [&](const std::vector<int>& group, const std::string& indent) {
@@ -180,125 +168,6 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
   return out;
 }
 
-// Where a step's task or primitive is declared, as `file:line:col`.
-std::string declared_at(const Driver& d, const planner::PlanStep& s) {
-  return d.position(s.task ? s.task->where : s.primitive ? s.primitive->where : diag::SourceRange{});
-}
-
-// The plan for programs: every step (with its parent, bindings and where its task is declared),
-// every active causal link, every relation between two steps that is not universal, and how
-// each threat was resolved.
-std::string plan_json(const Driver& drv, const planner::Domain& d, const planner::PlanResult& r,
-                      const model::Problem& problem) {
-  const planner::Plan& p = r.plan;
-  nlohmann::ordered_json j;
-  j["problem"] = problem.name;
-  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
-  for (std::size_t i = 2; i < p.steps.size(); ++i) {
-    const planner::PlanStep& st = p.steps[i];
-    nlohmann::ordered_json s;
-    s["name"] = st.name;
-    s["kind"] = st.task ? "task" : "primitive";
-    s["call"] = planner::call_text(d, p, st);
-    s["label"] = st.label;
-    s["parent"] = st.parent >= 0 ? nlohmann::ordered_json(p.steps[static_cast<std::size_t>(st.parent)].name) : nullptr;
-    nlohmann::ordered_json args = nlohmann::ordered_json::array();
-    for (const planner::Term& t : st.args) args.push_back(planner::to_string(d, p, t));
-    s["args"] = std::move(args);
-    s["declared"] = declared_at(drv, st);
-    steps.push_back(std::move(s));
-  }
-  j["steps"] = std::move(steps);
-  nlohmann::ordered_json links = nlohmann::ordered_json::array();
-  for (const planner::CausalLink& k : p.links) {
-    if (!k.active) continue;
-    links.push_back({{"producer", p.steps[static_cast<std::size_t>(k.producer)].name},
-                     {"consumer", p.steps[static_cast<std::size_t>(k.consumer)].name},
-                     {"condition", planner::to_string(d, p, k.condition)}});
-  }
-  j["links"] = std::move(links);
-  nlohmann::ordered_json rel = nlohmann::ordered_json::array();
-  for (std::size_t a = 2; a < p.steps.size(); ++a) {
-    for (std::size_t b = a + 1; b < p.steps.size(); ++b) {
-      temporal::Relation x = p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
-      if (x.is_universal()) continue;
-      rel.push_back({{"from", p.steps[a].name}, {"to", p.steps[b].name}, {"relation", temporal::to_string(x)}});
-    }
-  }
-  j["relations"] = std::move(rel);
-  nlohmann::ordered_json res = nlohmann::ordered_json::array();
-  for (const planner::Resolution& x : p.resolutions) {
-    const planner::CausalLink& k = p.links[static_cast<std::size_t>(x.link)];
-    res.push_back({{"kind", std::string(planner::to_string(x.kind))},
-                   {"threat", p.steps[static_cast<std::size_t>(x.threat)].name},
-                   {"producer", p.steps[static_cast<std::size_t>(k.producer)].name},
-                   {"consumer", p.steps[static_cast<std::size_t>(k.consumer)].name},
-                   {"condition", planner::to_string(d, p, k.condition)}});
-  }
-  j["resolutions"] = std::move(res);
-  nlohmann::ordered_json writes = nlohmann::ordered_json::array();
-  for (const planner::Interference& x : p.interferences) {
-    writes.push_back({{"kind", std::string(planner::to_string(x.kind))},
-                      {"first", p.steps[static_cast<std::size_t>(x.first)].name},
-                      {"first_effect", written(d, p, x.first, x.first_effect)},
-                      {"second", p.steps[static_cast<std::size_t>(x.second)].name},
-                      {"second_effect", written(d, p, x.second, x.second_effect)}});
-  }
-  j["interferences"] = std::move(writes);
-  return j.dump(2) + "\n";
-}
-
-// The hierarchical network for Graphviz: a cluster per higher-level step, a box per primitive,
-// and the orders between primitives ([<, m] and narrower) without those implied by others.
-std::string plan_dot(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
-  const planner::Plan& p = r.plan;
-  using temporal::dot_id;
-  using temporal::dot_label;
-  std::string out = fmt::format("digraph {} {{\n  rankdir=LR;\n  node [shape=box];\n", dot_id("plan " + problem.name));
-  const Hierarchy h(p);
-  const std::vector<int>& top = h.top;
-  const std::vector<std::vector<int>>& children = h.children;
-  // An explicit stack: (step, depth, opened); a cluster is closed when popped the second time.
-  std::vector<std::tuple<int, int, bool>> stack;
-  for (auto it = top.rbegin(); it != top.rend(); ++it) stack.emplace_back(*it, 1, false);
-  while (!stack.empty()) {
-    auto [s, depth, opened] = stack.back();
-    stack.pop_back();
-    const planner::PlanStep& st = p.steps[static_cast<std::size_t>(s)];
-    const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
-    if (opened) {
-      out += indent + "}\n";
-      continue;
-    }
-    const std::string text = dot_label(st.name + "\n" + planner::call_text(d, p, st));
-    if (st.primitive) {
-      out += fmt::format("{}{} [label={}];\n", indent, dot_id(st.name), text);
-      continue;
-    }
-    out += fmt::format("{}subgraph {} {{\n{}  label={};\n", indent, dot_id("cluster_" + st.name), indent, text);
-    stack.emplace_back(s, depth, true);
-    const auto& kids = children[static_cast<std::size_t>(s)];
-    for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.emplace_back(*it, depth + 1, false);
-  }
-  const temporal::Relation before = temporal::Relation(temporal::Base::before) | temporal::Base::meets;
-  std::vector<int> leaves;
-  for (std::size_t i = 2; i < p.steps.size(); ++i) {
-    if (p.steps[i].primitive) leaves.push_back(static_cast<int>(i));
-  }
-  auto rel = [&](int a, int b) { return p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)); };
-  auto precedes = [&](int a, int b) { return a != b && (rel(a, b) & ~before).is_empty(); };
-  for (int a : leaves) {
-    for (int b : leaves) {
-      if (!precedes(a, b)) continue;
-      const bool implied = std::any_of(leaves.begin(), leaves.end(), [&](int k) { return precedes(a, k) && precedes(k, b); });
-      if (implied) continue;
-      out += fmt::format("  {} -> {} [label={}];\n", dot_id(p.steps[static_cast<std::size_t>(a)].name),
-                         dot_id(p.steps[static_cast<std::size_t>(b)].name), dot_label(temporal::to_string(rel(a, b))));
-    }
-  }
-  return out + "}\n";
-}
-
 }  // namespace
 
 int plan_problem(Driver& d, const std::vector<std::string>& files, const std::string& problem_name, Planned& out) {
@@ -362,8 +231,8 @@ int plan(Driver& d, const PlanArgs& args) {
   const planner::PlanResult& r = planned.result;
   const model::Problem* problem = planned.problem;
   std::string out = args.explain            ? explain_text(domain, r, *problem)
-                    : args.format == "json" ? plan_json(d, domain, r, *problem)
-                    : args.format == "dot"  ? plan_dot(domain, r, *problem)
+                    : args.format == "json" ? codegen::plan_json(domain, r, *problem, d.sources)
+                    : args.format == "dot"  ? codegen::plan_dot(domain, r, *problem)
                                             : plan_text(domain, r, *problem);
   if (d.options.verbose) {
     out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",

@@ -12,7 +12,9 @@
 #include <fmt/format.h>
 
 #include "aip/support/suggest.hpp"
-#include "aip/temporal/dot.hpp"
+#include "aip/codegen/dot/dot.hpp"
+#include "aip/codegen/json/json.hpp"
+#include "aip/codegen/trace.hpp"
 #include "aip/translate/translate.hpp"
 #include "plan_commands.hpp"
 
@@ -20,15 +22,9 @@ namespace aip::cli {
 
 namespace {
 
-struct TranslateArgs {
-  std::vector<std::string> files;
-  std::string problem;
-  std::string agent;
-  std::string method = "endpoint";
-  std::string format = "text";
-  std::size_t max_orderings = 10'000;
-  std::size_t max_frontier = 20'000;
-};
+using codegen::origin;
+using codegen::value_text;
+using codegen::within;
 
 // The shipped agent models, `agents/*.aip` beside the standard library, sorted.
 std::vector<std::string> shipped_agent_files() {
@@ -72,23 +68,6 @@ translate::TranslateOptions options_of(const Driver& d, const TranslateArgs& a) 
   return o;
 }
 
-// Where a plan step comes from: its subtask's line in the parent task, or (a step the planner
-// inserted) the declaration of its primitive or task.
-diag::SourceRange origin(const planner::Plan& p, int s) {
-  const planner::PlanStep& st = p.steps[static_cast<std::size_t>(s)];
-  if (st.parent >= 0) {
-    const planner::PlanStep& parent = p.steps[static_cast<std::size_t>(st.parent)];
-    if (parent.task) {
-      for (const model::Subtask& sub : parent.task->subtasks) {
-        if (sub.label == st.label) return sub.where;
-      }
-    }
-  }
-  return st.task ? st.task->where : st.primitive ? st.primitive->where : diag::SourceRange{};
-}
-
-std::string value_text(const planner::Domain& d, planner::ConstId c) { return model::to_string(d.constants.value(c)); }
-
 // Where an instance's property gets its value: the instance's own line, or the default's.
 diag::SourceRange value_where(const model::Instance& i, const std::string& property) {
   if (auto it = i.value_where.find(property); it != i.value_where.end()) return it->second;
@@ -128,16 +107,6 @@ void report_rejection(Driver& drv, const Planned& pl, const translate::AgentPlan
 }
 
 std::string stage_label(int i) { return fmt::format("{}", i + 1); }
-
-// Which higher-level steps a step is part of: `remove-1 > take`.
-std::string within(const planner::Plan& p, int s) {
-  std::string out;
-  for (int q = p.steps[static_cast<std::size_t>(s)].parent, guard = 0; q >= 0 && guard < 1000;
-       q = p.steps[static_cast<std::size_t>(q)].parent, ++guard) {
-    out = p.steps[static_cast<std::size_t>(q)].name + (out.empty() ? "" : " > " + out);
-  }
-  return out;
-}
 
 // The schedule's size: its steps, and the stages with more than one.
 struct ScheduleSize {
@@ -194,101 +163,6 @@ std::string translation_text(const Driver& drv, const Planned& pl, const transla
   return out;
 }
 
-nlohmann::ordered_json translation_json(const Driver& drv, const Planned& pl, const translate::AgentPlan& r) {
-  const planner::Domain& d = *pl.domain;
-  const planner::Plan& p = r.plan;
-  nlohmann::ordered_json j;
-  j["problem"] = pl.problem->name;
-  j["agent"] = r.agent->name;
-  j["method"] = std::string(translate::to_string(r.method));
-  j["accepted"] = r.accepted;
-  j["arms"] = r.capacity;
-  nlohmann::ordered_json bindings = nlohmann::ordered_json::array();
-  for (const translate::Binding& b : r.bindings) {
-    nlohmann::ordered_json alt = nlohmann::ordered_json::array();
-    for (planner::ConstId c : b.alternatives) alt.push_back(value_text(d, c));
-    bindings.push_back({{"variable", b.name}, {"object", value_text(d, b.value)}, {"chosen", b.free}, {"alternatives", alt}});
-  }
-  j["bindings"] = std::move(bindings);
-  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
-  for (const auto& stage : r.stages) {
-    nlohmann::ordered_json st = nlohmann::ordered_json::array();
-    for (int s : stage) {
-      const planner::PlanStep& ps = p.steps[static_cast<std::size_t>(s)];
-      st.push_back({{"step", ps.name},
-                    {"call", planner::call_text(d, p, ps)},
-                    {"arm", r.arm[static_cast<std::size_t>(s)] + 1},
-                    {"within", within(p, s)},
-                    {"source", drv.position(origin(p, s))}});
-    }
-    stages.push_back(std::move(st));
-  }
-  j["stages"] = std::move(stages);
-  nlohmann::ordered_json pruned = nlohmann::ordered_json::array();
-  for (const translate::Pruning& x : r.pruned) {
-    pruned.push_back({{"from", p.steps[static_cast<std::size_t>(x.first)].name},
-                      {"to", p.steps[static_cast<std::size_t>(x.second)].name},
-                      {"before", temporal::to_string(x.before)},
-                      {"after", temporal::to_string(x.after)},
-                      {"reason", x.reason}});
-  }
-  j["narrowed"] = std::move(pruned);
-  if (r.method == translate::Method::endpoint) {
-    nlohmann::ordered_json sets = nlohmann::ordered_json::array();
-    for (std::size_t s = 2; s < r.begin_set.size(); ++s) {
-      if (!p.steps[s].task) continue;
-      auto names = [&](const std::vector<int>& v) {
-        nlohmann::ordered_json a = nlohmann::ordered_json::array();
-        for (int x : v) a.push_back(p.steps[static_cast<std::size_t>(x)].name);
-        return a;
-      };
-      sets.push_back({{"task", p.steps[s].name}, {"begin", names(r.begin_set[s])}, {"end", names(r.end_set[s])}});
-    }
-    j["endpoint_sets"] = std::move(sets);
-  } else {
-    j["orderings"] = r.stats.orderings;
-  }
-  nlohmann::ordered_json rejections = nlohmann::ordered_json::array();
-  for (const translate::Rejection& x : r.rejections) {
-    rejections.push_back({{"kind", std::string(translate::to_string(x.kind))},
-                          {"message", x.message},
-                          {"step", x.step >= 0 ? nlohmann::ordered_json(p.steps[static_cast<std::size_t>(x.step)].name) : nullptr},
-                          {"source", x.step >= 0 ? drv.position(origin(p, x.step)) : ""}});
-  }
-  j["rejections"] = std::move(rejections);
-  j["search"] = {{"nodes", r.stats.nodes}, {"backtracks", r.stats.backtracks}};
-  return j;
-}
-
-// The schedule for Graphviz: one row per stage, a box per step labelled with its arm, and the
-// order from each stage to the next.
-std::string translation_dot(const Planned& pl, const translate::AgentPlan& r) {
-  const planner::Domain& d = *pl.domain;
-  const planner::Plan& p = r.plan;
-  using temporal::dot_id;
-  using temporal::dot_label;
-  std::string out = fmt::format("digraph {} {{\n  rankdir=TB;\n  node [shape=box];\n",
-                                dot_id("schedule " + pl.problem->name + " for " + r.agent->name));
-  for (std::size_t i = 0; i < r.stages.size(); ++i) {
-    out += fmt::format("  subgraph {} {{\n    rank=same;\n", dot_id("stage " + stage_label(static_cast<int>(i))));
-    for (int s : r.stages[i]) {
-      const planner::PlanStep& ps = p.steps[static_cast<std::size_t>(s)];
-      out += fmt::format("    {} [label={}];\n", dot_id(ps.name),
-                         dot_label(fmt::format("{}. {}\n{} (arm {})", i + 1, planner::call_text(d, p, ps), ps.name,
-                                               r.arm[static_cast<std::size_t>(s)] + 1)));
-    }
-    out += "  }\n";
-  }
-  for (std::size_t i = 0; i + 1 < r.stages.size(); ++i) {
-    for (int a : r.stages[i]) {
-      for (int b : r.stages[i + 1]) {
-        out += fmt::format("  {} -> {};\n", dot_id(p.steps[static_cast<std::size_t>(a)].name), dot_id(p.steps[static_cast<std::size_t>(b)].name));
-      }
-    }
-  }
-  return out + "}\n";
-}
-
 // Finds the agent by name; nullptr and a diagnostic if there is none.
 const model::Instance* find_agent(Driver& d, const model::Model& m, const std::string& name) {
   const model::Instance* i = m.instance(name);
@@ -321,27 +195,39 @@ std::vector<std::string> files_with_agents(Driver& d, const std::vector<std::str
   return with_shipped_agents(files, m);
 }
 
-int translate_command(Driver& d, const TranslateArgs& args) {
-  Planned pl;
+}  // namespace
+
+int translate_problem(Driver& d, const TranslateArgs& args, Planned& pl, translate::AgentPlan& out) {
   if (int code = plan_problem(d, files_with_agents(d, args.files, args.agent), args.problem, pl); code >= 0) return code;
   const model::Instance* agent = find_agent(d, *pl.model, args.agent);
-  if (!agent) {
+  if (!agent) return static_cast<int>(Exit::usage);
+  out = translate::translate(*pl.domain, pl.world, pl.result.plan, *agent, options_of(d, args));
+  if (out.accepted && !out.limit) return -1;
+  report_rejection(d, pl, out);  // an accepted closure at a limit: a warning
+  if (out.accepted) return -1;
+  return static_cast<int>(out.limit ? Exit::undecided : Exit::negative);
+}
+
+namespace {
+
+int translate_command(Driver& d, const TranslateArgs& args) {
+  Planned pl;
+  translate::AgentPlan r;
+  const int code = translate_problem(d, args, pl, r);
+  if (code == static_cast<int>(Exit::usage) || !r.agent) {
     d.flush_diagnostics();
-    return static_cast<int>(Exit::usage);
+    return code;
   }
-  const translate::AgentPlan r = translate::translate(*pl.domain, pl.world, pl.result.plan, *agent, options_of(d, args));
   const std::string stats = fmt::format("translation: {} partial orderings, {} backtracks, {:.1f} ms\n", r.stats.nodes,
                                         r.stats.backtracks, r.stats.milliseconds);
   if (!r.accepted) {
-    report_rejection(d, pl, r);
     d.flush_diagnostics();
     if (d.options.verbose) std::fputs(stats.c_str(), stderr);
-    if (args.format == "json") (void)d.emit(translation_json(d, pl, r).dump(2) + "\n");
-    return static_cast<int>(r.limit ? Exit::undecided : Exit::negative);
+    if (args.format == "json") (void)d.emit(codegen::translation_json(*pl.domain, *pl.problem, r, d.sources));
+    return code;
   }
-  if (r.limit) report_rejection(d, pl, r);  // closure: the enumeration is incomplete
-  std::string out = args.format == "json"  ? translation_json(d, pl, r).dump(2) + "\n"
-                    : args.format == "dot" ? translation_dot(pl, r)
+  std::string out = args.format == "json"  ? codegen::translation_json(*pl.domain, *pl.problem, r, d.sources)
+                    : args.format == "dot" ? codegen::schedule_dot(*pl.domain, *pl.problem, r)
                                            : translation_text(d, pl, r);
   if (d.options.verbose) out += stats;
   const bool written = d.emit(out);
@@ -392,7 +278,9 @@ int agents_command(Driver& d, const TranslateArgs& args) {
   return static_cast<int>(any ? Exit::ok : Exit::negative);
 }
 
-void add_common(CLI::App* c, TranslateArgs& a) {
+}  // namespace
+
+void add_translation_options(CLI::App* c, TranslateArgs& a) {
   c->add_option("FILE", a.files, ".aip files")->required();
   c->add_option("--problem", a.problem, "the problem to plan (needed when the files define several)");
   c->add_option("--method", a.method, "how the agent-dependent network is derived: endpoint (one ordering, depth-first) or "
@@ -402,19 +290,17 @@ void add_common(CLI::App* c, TranslateArgs& a) {
   c->add_option("--max-frontier", a.max_frontier, "closure: partial orderings kept at once (default 20000)");
 }
 
-}  // namespace
-
 void add_translate_commands(CLI::App& app, Driver& driver, int& exit_code) {
   auto args = std::make_shared<TranslateArgs>();
   CLI::App* tr = app.add_subcommand("translate", "the plan of a problem made into the plan of one agent, or its rejection");
-  add_common(tr, *args);
+  add_translation_options(tr, *args);
   tr->add_option("--agent", args->agent, "the agent (one the files define, or a shipped one)")->required();
   tr->add_option("--format", args->format, "text, json or dot (Graphviz: the schedule)")->check(CLI::IsMember({"text", "json", "dot"}));
   tr->callback([&driver, &exit_code, args] { exit_code = translate_command(driver, *args); });
 
   auto all = std::make_shared<TranslateArgs>();
   CLI::App* ag = app.add_subcommand("agents", "which agents can perform the plan of a problem, and why the others cannot");
-  add_common(ag, *all);
+  add_translation_options(ag, *all);
   ag->add_option("--format", all->format, "text or json")->check(CLI::IsMember({"text", "json"}));
   ag->callback([&driver, &exit_code, all] { exit_code = agents_command(driver, *all); });
 }

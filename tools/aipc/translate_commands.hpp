@@ -3,9 +3,33 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <vector>
+
+#include "aip/translate/translate.hpp"
 #include "driver.hpp"
+#include "plan_commands.hpp"
 
 namespace aip::cli {
+
+/// What translate, agents and compile read from the command line.
+struct TranslateArgs {
+  std::vector<std::string> files;
+  std::string problem;
+  std::string agent;
+  std::string method = "endpoint";
+  std::string format = "text";
+  std::size_t max_orderings = 10'000;
+  std::size_t max_frontier = 20'000;
+};
+
+/// Adds FILE…, --problem, --method, --max-orderings and --max-frontier to a command.
+void add_translation_options(CLI::App* c, TranslateArgs& a);
+
+/// Plans the problem and translates its plan for `args.agent` (a shipped one if the files do not
+/// define it). Returns -1 when the agent is accepted; otherwise the exit code, with the reasons
+/// reported (a rejection's with notes at both sides) but not printed.
+int translate_problem(Driver& d, const TranslateArgs& args, Planned& pl, translate::AgentPlan& out);
 
 /// Adds `translate FILE… --agent A` and `agents FILE…` to the app.
 void add_translate_commands(CLI::App& app, Driver& driver, int& exit_code);

@@ -1,0 +1,111 @@
+// The code generators: one interface, a registry keyed by name, and what a backend is given.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aip/diag/diagnostic.hpp"
+#include "aip/diag/source.hpp"
+#include "aip/model/model.hpp"
+#include "aip/planner/planner.hpp"
+#include "aip/translate/translate.hpp"
+
+namespace aip::codegen {
+
+/// Everything a backend reads: the problem, its agent-independent plan and the plan translated
+/// for one agent (accepted), with the sources that positions point into.
+struct Input {
+  const model::Model& model;
+  const model::Problem& problem;
+  const planner::Domain& domain;
+  const planner::World& world;
+  const planner::PlanResult& planned;
+  const translate::AgentPlan& translation;
+  const diag::SourceManager& sources;
+};
+
+/// A typed option of a backend (`--option name=value` on the command line).
+struct OptionSpec {
+  enum class Type : std::uint8_t { flag, text, number, choice };
+  std::string name;
+  Type type = Type::text;
+  std::string default_value;
+  std::vector<std::string> choices;  ///< for choice
+  std::string help;
+};
+
+[[nodiscard]] std::string_view to_string(OptionSpec::Type t);
+
+/// Option values after checking against a backend's specs: every spec has a value (its default
+/// when not given).
+class OptionValues {
+ public:
+  OptionValues() = default;
+  explicit OptionValues(std::map<std::string, std::string> values) : values_(std::move(values)) {}
+  [[nodiscard]] const std::string& text(const std::string& name) const;
+  [[nodiscard]] double number(const std::string& name) const;
+  [[nodiscard]] bool flag(const std::string& name) const;
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+/// A file a backend writes beside its main output (`OUT` + suffix), such as the simulator's
+/// command stream.
+struct Artifact {
+  std::string suffix;  ///< `.commands.json`
+  std::string content;
+  std::string what;    ///< one line for the user: "the simulator's command stream"
+};
+
+struct Output {
+  std::string text;  ///< the main output
+  std::vector<Artifact> artifacts;
+};
+
+/// A code generator. `generate` reports problems (an instruction the agent model lacks) to
+/// `diags`; the output is used only if no error was reported.
+class Backend {
+ public:
+  Backend() = default;
+  Backend(const Backend&) = delete;
+  Backend& operator=(const Backend&) = delete;
+  virtual ~Backend() = default;
+  [[nodiscard]] virtual Output generate(const Input& in, const OptionValues& options, diag::DiagnosticEngine& diags) const = 0;
+};
+
+/// A backend's registration: the metadata `aipc --list-targets` and docs/backends.md show.
+struct Plugin {
+  std::string key;       ///< `val2`, the `--target` name
+  std::string title;     ///< "VAL II program"
+  std::string synopsis;  ///< one line
+  std::string extension; ///< of the main output file: `.v2`, `.txt`
+  std::vector<OptionSpec> options;
+  std::function<std::unique_ptr<Backend>()> make;
+};
+
+class Registry {
+ public:
+  void add(Plugin p);
+  [[nodiscard]] const Plugin* find(std::string_view key) const;
+  [[nodiscard]] const std::vector<Plugin>& plugins() const { return plugins_; }
+  /// Checks `given` (name → value) against the plugin's options: unknown names, values of the
+  /// wrong type or outside the choices are described in `error`. Fills in the defaults.
+  [[nodiscard]] static bool check_options(const Plugin& p, const std::map<std::string, std::string>& given, OptionValues& out,
+                                          std::string& error);
+
+ private:
+  std::vector<Plugin> plugins_;
+};
+
+/// Every backend built in, in the order of `backends.def`.
+[[nodiscard]] const Registry& registry();
+
+/// The registry as text, for `aipc --list-targets`: each backend's key, title, synopsis and
+/// options with their types and defaults.
+[[nodiscard]] std::string describe(const Registry& r);
+
+}  // namespace aip::codegen

@@ -1,0 +1,83 @@
+// Source traces and the plan's hierarchy, shared by the backends.
+#include "aip/codegen/trace.hpp"
+
+#include <fmt/format.h>
+
+#include "aip/model/model.hpp"
+
+namespace aip::codegen {
+
+std::string position(const diag::SourceManager& sources, const diag::SourceRange& where) {
+  if (!where.valid() || where.file >= sources.size()) return {};
+  const diag::SourceFile& f = sources.file(where.file);
+  const diag::LineCol at = f.position(where.begin);
+  return fmt::format("{}:{}:{}", f.path(), at.line, at.column);
+}
+
+diag::SourceRange declaration(const planner::PlanStep& s) {
+  return s.task ? s.task->where : s.primitive ? s.primitive->where : diag::SourceRange{};
+}
+
+diag::SourceRange origin(const planner::Plan& p, int step) {
+  const planner::PlanStep& st = p.steps[static_cast<std::size_t>(step)];
+  if (st.parent >= 0) {
+    const planner::PlanStep& parent = p.steps[static_cast<std::size_t>(st.parent)];
+    if (parent.task) {
+      for (const model::Subtask& sub : parent.task->subtasks) {
+        if (sub.label == st.label) return sub.where;
+      }
+    }
+  }
+  return declaration(st);
+}
+
+std::string within(const planner::Plan& p, int step) {
+  std::string out;
+  // The parent chain is a tree's; the guard only bounds a malformed plan.
+  for (int q = p.steps[static_cast<std::size_t>(step)].parent, guard = 0; q >= 0 && guard < 1000;
+       q = p.steps[static_cast<std::size_t>(q)].parent, ++guard) {
+    out = p.steps[static_cast<std::size_t>(q)].name + (out.empty() ? "" : " > " + out);
+  }
+  return out;
+}
+
+std::string value_text(const planner::Domain& d, planner::ConstId c) { return model::to_string(d.constants.value(c)); }
+
+const model::Emit* find_emit(const model::Instance& agent, std::string_view target, const model::Primitive* p) {
+  for (const model::Emit* e : agent.emits) {
+    if (e->target == target && e->primitive == p) return e;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> fill(const model::Emit& e, const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (std::string line : e.lines) {
+    for (std::size_t i = 0; i < e.params.size() && i < args.size(); ++i) {
+      std::string name = e.params[i];
+      if (!name.empty() && name.back() == '?') name.pop_back();
+      for (const std::string& hole : {"{" + name + "?}", "{" + name + "}"}) {
+        for (std::size_t at = line.find(hole); at != std::string::npos; at = line.find(hole, at + args[i].size())) {
+          line.replace(at, hole.size(), args[i]);
+        }
+      }
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
+const model::Value* argument_value(const planner::Domain& d, const planner::Plan& p, const planner::Term& t) {
+  planner::Term b = t;
+  if (b.is_var() && b.id < p.values.size()) b = p.values[b.id];
+  return b.is_var() ? nullptr : &d.constants.value(b.id);
+}
+
+Hierarchy::Hierarchy(const planner::Plan& p) : children(p.steps.size()) {
+  for (std::size_t i = 2; i < p.steps.size(); ++i) {
+    const int parent = p.steps[i].parent;
+    (parent < 0 ? top : children[static_cast<std::size_t>(parent)]).push_back(static_cast<int>(i));
+  }
+}
+
+}  // namespace aip::codegen

@@ -1,0 +1,48 @@
+// What every backend says about a step: where it comes from in the .aip text, what it is part
+// of, and the plan's hierarchy.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "aip/diag/source.hpp"
+#include "aip/model/model.hpp"
+#include "aip/planner/planner.hpp"
+
+namespace aip::codegen {
+
+/// `file:line:col` where `where` starts; empty for a range of no file.
+[[nodiscard]] std::string position(const diag::SourceManager& sources, const diag::SourceRange& where);
+
+/// Where a plan step comes from: its subtask's line in the parent task, or (a step the planner
+/// inserted) the declaration of its primitive or task.
+[[nodiscard]] diag::SourceRange origin(const planner::Plan& p, int step);
+
+/// Where a step's task or primitive is declared.
+[[nodiscard]] diag::SourceRange declaration(const planner::PlanStep& s);
+
+/// The higher-level steps a step is part of, outermost first: `replace-1 > remove-1`.
+[[nodiscard]] std::string within(const planner::Plan& p, int step);
+
+/// A constant as the model writes it: `board-7`, `0.16 m`.
+[[nodiscard]] std::string value_text(const planner::Domain& d, planner::ConstId c);
+
+/// The agent's instructions for primitive `p` in backend `target` (`emit TARGET p(…) TEXT`):
+/// its own first, then its characteristics'; nullptr if it has none.
+[[nodiscard]] const model::Emit* find_emit(const model::Instance& agent, std::string_view target, const model::Primitive* p);
+
+/// The emit's lines with each `{PARAM?}` replaced by the argument in its position.
+[[nodiscard]] std::vector<std::string> fill(const model::Emit& e, const std::vector<std::string>& args);
+
+/// A step argument's model value as bound in the plan; nullptr for a variable left free.
+[[nodiscard]] const model::Value* argument_value(const planner::Domain& d, const planner::Plan& p, const planner::Term& t);
+
+/// The plan's hierarchy: the top steps (those of no higher-level step) and each step's subtasks,
+/// in plan order. Steps 0 and 1 (the initial state and the goal) are in neither.
+struct Hierarchy {
+  std::vector<int> top;
+  std::vector<std::vector<int>> children;
+  explicit Hierarchy(const planner::Plan& p);
+};
+
+}  // namespace aip::codegen

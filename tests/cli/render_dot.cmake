@@ -1,0 +1,21 @@
+# Renders the expected output of every golden case that writes Graphviz (--format dot, --target
+# dot) with `dot -Tsvg` and fails on any Graphviz error or warning.
+#   cmake -DDOT=dot -DCASES=tests/cli/aipc -P render_dot.cmake
+file(GLOB cases ${CASES}/*.args)
+set(n 0)
+foreach(args_file IN LISTS cases)
+  file(READ ${args_file} args)
+  if(NOT args MATCHES "--format dot|--target dot")
+    continue()
+  endif()
+  string(REGEX REPLACE "\\.args$" ".out" out_file ${args_file})
+  execute_process(COMMAND ${DOT} -Tsvg ${out_file} OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE code)
+  if(NOT code EQUAL 0 OR NOT err STREQUAL "")
+    message(FATAL_ERROR "Graphviz refuses ${out_file} (exit ${code}):\n${err}")
+  endif()
+  math(EXPR n "${n} + 1")
+endforeach()
+if(n EQUAL 0)
+  message(FATAL_ERROR "no Graphviz output among the cases of ${CASES}")
+endif()
+message(STATUS "${n} Graphviz outputs render")
