@@ -41,6 +41,7 @@ add_library(aip
   codegen/json/json.cpp
   codegen/dot/dot.cpp
   codegen/english/english.cpp
+  codegen/val2/val2.cpp
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp

@@ -53,7 +53,9 @@ bool Registry::check_options(const Plugin& p, const std::map<std::string, std::s
                              std::string& error) {
   std::map<std::string, std::string> values;
   for (const OptionSpec& o : p.options) values[o.name] = o.default_value;
-  for (const auto& [name, value] : given) {
+  for (const auto& given_pair : given) {
+    const std::string& name = given_pair.first;
+    const std::string& value = given_pair.second;
     auto spec = std::find_if(p.options.begin(), p.options.end(), [&](const OptionSpec& o) { return o.name == name; });
     if (spec == p.options.end()) {
       std::string names;

@@ -6,11 +6,12 @@
 #include <sstream>
 
 #include "aip/codegen/codegen.hpp"
-#include "translate/support.hpp"
+#include "codegen/generate.hpp"
 
 namespace aip::codegen {
 namespace {
 
+using testing::generate;
 using translate::testing::translate_shipped;
 
 TEST(Registry, ListsEveryBuiltInBackendWithItsOptions) {
@@ -42,21 +43,6 @@ TEST(Registry, ChecksOptionsAgainstTheirTypes) {
   EXPECT_TRUE(Registry::check_options(numeric, {{"speed", "2.5"}}, v, error));
   EXPECT_DOUBLE_EQ(v.number("speed"), 2.5);
   EXPECT_FALSE(Registry::check_options(numeric, {{"speed", "fast"}}, v, error));
-}
-
-// Generates `target` for a translated shipped problem.
-std::string generate(const translate::testing::Translated& t, const std::string& target,
-                     const std::map<std::string, std::string>& options = {}) {
-  const Plugin* p = registry().find(target);
-  OptionValues v;
-  std::string error;
-  EXPECT_TRUE(Registry::check_options(*p, options, v, error)) << error;
-  const model::Problem* problem = t.world.problem;
-  diag::DiagnosticEngine diags;
-  const Input in{t.loaded->model, *problem, *t.domain, t.world, t.planned, t.result, t.loaded->sources};
-  Output out = p->make()->generate(in, v, diags);
-  EXPECT_FALSE(diags.has_errors());
-  return out.text;
 }
 
 // Lines that start with a step number: `  4. Pull board-7 out 160 mm.`
