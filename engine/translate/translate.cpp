@@ -125,6 +125,9 @@ struct StepModel {
   std::vector<AgentRule> agent_effects;
   std::string call;
   int hands = 1;  ///< arms it occupies: its object's hands-needed
+  /// It writes state of the whole agent (`self.location`): it moves the agent, so nothing else
+  /// can be done during it.
+  bool moves_agent = false;
 };
 
 // A failed attempt to extend an ordering: what failed, for the rejection.
@@ -327,7 +330,11 @@ class Translator {
             }
           }
           for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
-            for (const model::Condition& e : *block) m.agent_effects.push_back({&e, rooted(e.lhs), rooted(e.rhs)});
+            for (const model::Condition& e : *block) {
+              m.agent_effects.push_back({&e, rooted(e.lhs), rooted(e.rhs)});
+              const RootedPath& w = m.agent_effects.back().lhs;
+              if (e.lhs.root.kind == model::Term::Kind::self && w.attrs.size() == 1 && !w.per_arm) m.moves_agent = true;
+            }
           }
         }
       }
@@ -561,6 +568,15 @@ class Translator {
         const int x = primitives_[static_cast<std::size_t>(a)], y = primitives_[static_cast<std::size_t>(b)];
         if ((rel(x, y) & overlapping()).is_empty()) {
           return Failure{Rejection::Kind::simultaneity, x, y, fmt::format("{} and {} cannot be done at the same time", name(x), name(y)), nullptr};
+        }
+        // The agent is in one place: while it moves, its other hand cannot work where it was
+        // or where it goes.
+        for (const auto& [mover, other] : {std::pair{x, y}, std::pair{y, x}}) {
+          if (steps_[static_cast<std::size_t>(mover)].moves_agent) {
+            return Failure{Rejection::Kind::simultaneity, mover, other,
+                           fmt::format("{} moves {}, so {} cannot be done at the same time", name(mover), out_.agent->name, name(other)),
+                           nullptr};
+          }
         }
       }
     }
