@@ -73,6 +73,19 @@ const model::Value* argument_value(const planner::Domain& d, const planner::Plan
   return b.is_var() ? nullptr : &d.constants.value(b.id);
 }
 
+std::vector<const model::Instance*> step_objects(const planner::Domain& d, const planner::Plan& p, const planner::PlanStep& s) {
+  std::vector<const model::Instance*> out;
+  for (const planner::Term& t : s.args) {
+    const model::Value* v = argument_value(d, p, t);
+    if (v && v->kind == model::Value::Kind::object && v->object) out.push_back(v->object);
+  }
+  return out;
+}
+
+std::string effect_text(const planner::Domain& d, const planner::Plan& p, int s, int e) {
+  return planner::to_string(d, p, p.steps[static_cast<std::size_t>(s)].effects[static_cast<std::size_t>(e)]);
+}
+
 Hierarchy::Hierarchy(const planner::Plan& p) : children(p.steps.size()) {
   for (std::size_t i = 2; i < p.steps.size(); ++i) {
     const int parent = p.steps[i].parent;

@@ -37,6 +37,13 @@ namespace aip::codegen {
 /// A step argument's model value as bound in the plan; nullptr for a variable left free.
 [[nodiscard]] const model::Value* argument_value(const planner::Domain& d, const planner::Plan& p, const planner::Term& t);
 
+/// The objects a step's arguments name, as bound in the plan, in argument order.
+[[nodiscard]] std::vector<const model::Instance*> step_objects(const planner::Domain& d, const planner::Plan& p,
+                                                               const planner::PlanStep& s);
+
+/// What step `s`'s effect `e` writes, as bound in the plan: `o2.a = no`.
+[[nodiscard]] std::string effect_text(const planner::Domain& d, const planner::Plan& p, int s, int e);
+
 /// The plan's hierarchy: the top steps (those of no higher-level step) and each step's subtasks,
 /// in plan order. Steps 0 and 1 (the initial state and the goal) are in neither.
 struct Hierarchy {

@@ -28,10 +28,6 @@ struct PlanArgs {
   bool explain = false;
 };
 
-// What step `s`'s effect `e` writes: `o2.a = no`.
-std::string written(const planner::Domain& d, const planner::Plan& p, int s, int e) {
-  return planner::to_string(d, p, p.steps[static_cast<std::size_t>(s)].effects[static_cast<std::size_t>(e)]);
-}
 
 // The hierarchy, each step under its parent, then the relations between siblings.
 std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
@@ -158,7 +154,8 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
     const std::string& a = p.steps[static_cast<std::size_t>(x.first)].name;
     const std::string& b = p.steps[static_cast<std::size_t>(x.second)].name;
     const std::string what = fmt::format("{} and {} could end at one instant writing {} and {}", a, b,
-                                         written(d, p, x.first, x.first_effect), written(d, p, x.second, x.second_effect));
+                                         codegen::effect_text(d, p, x.first, x.first_effect),
+                                         codegen::effect_text(d, p, x.second, x.second_effect));
     switch (x.kind) {
       case planner::Interference::Kind::ordered: out += fmt::format("  {} ends before {} ends: {}\n", a, b, what); break;
       case planner::Interference::Kind::separation: out += fmt::format("  kept to different objects: {}\n", what); break;

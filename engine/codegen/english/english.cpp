@@ -99,14 +99,7 @@ class English {
   }
 
   // The objects a step acts on.
-  std::vector<const model::Instance*> objects(int s) const {
-    std::vector<const model::Instance*> out;
-    for (const planner::Term& t : step(s).args) {
-      const model::Value* v = argument_value(d_, p_, t);
-      if (v && v->kind == model::Value::Kind::object && v->object) out.push_back(v->object);
-    }
-    return out;
-  }
+  std::vector<const model::Instance*> objects(int s) const { return step_objects(d_, p_, step(s)); }
 
   // Expert: the primitives of a task made only of primitives are one step, the task.
   void build_units() {

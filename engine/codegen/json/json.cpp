@@ -11,10 +11,6 @@ namespace aip::codegen {
 
 namespace {
 
-// What step `s`'s effect `e` writes: `o2.a = no`.
-std::string written(const planner::Domain& d, const planner::Plan& p, int s, int e) {
-  return planner::to_string(d, p, p.steps[static_cast<std::size_t>(s)].effects[static_cast<std::size_t>(e)]);
-}
 
 nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem,
                                    const diag::SourceManager& sources) {
@@ -68,9 +64,9 @@ nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::Plan
   for (const planner::Interference& x : p.interferences) {
     writes.push_back({{"kind", std::string(planner::to_string(x.kind))},
                       {"first", p.steps[static_cast<std::size_t>(x.first)].name},
-                      {"first_effect", written(d, p, x.first, x.first_effect)},
+                      {"first_effect", effect_text(d, p, x.first, x.first_effect)},
                       {"second", p.steps[static_cast<std::size_t>(x.second)].name},
-                      {"second_effect", written(d, p, x.second, x.second_effect)}});
+                      {"second_effect", effect_text(d, p, x.second, x.second_effect)}});
   }
   j["interferences"] = std::move(writes);
   return j;

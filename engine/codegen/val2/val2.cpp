@@ -80,7 +80,8 @@ class Val2 {
                         st.primitive ? st.primitive->name : st.name, "val2");
           continue;
         }
-        const model::Instance* patient = first_object(st);
+        const std::vector<const model::Instance*> named = step_objects(d_, p_, st);
+        const model::Instance* patient = named.empty() ? nullptr : named.front();
         const bool careful = fragile && patient && patient->has(fragile);
         for (const std::string& line : fill(*e, arguments(st))) {
           if (careful && is_motion(line)) body += fmt::format("\tSPEED {}\t; {} is fragile\n", slow_, patient->name);
@@ -102,14 +103,6 @@ class Val2 {
   }
 
  private:
-  const model::Instance* first_object(const planner::PlanStep& st) const {
-    for (const planner::Term& t : st.args) {
-      const model::Value* v = argument_value(d_, p_, t);
-      if (v && v->kind == model::Value::Kind::object) return v->object;
-    }
-    return nullptr;
-  }
-
   // The location name of `o` at `pos`: its own name the first time, numbered after it moves.
   std::string place(const model::Instance* o, const model::Value& pos) {
     std::vector<std::string> xyz;
