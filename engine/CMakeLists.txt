@@ -14,6 +14,17 @@ if(NOT EXISTS ${AIP_INCLUDE_ROOT}/aip/grammar)
 endif()
 configure_file(version.hpp.in ${AIP_INCLUDE_ROOT}/aip/version.hpp @ONLY)
 
+# The code generators: every codegen/NAME/*.cpp (a backend is its folder and its line in
+# codegen/backends.def). The simulator's page is compiled in as a string.
+file(GLOB AIP_BACKEND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/codegen/*/*.cpp)
+set(AIP_SIM_PAGE ${CMAKE_CURRENT_BINARY_DIR}/generated/sim_page.inc)
+add_custom_command(OUTPUT ${AIP_SIM_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/codegen/sim/page.html -DOUTPUT=${AIP_SIM_PAGE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/codegen/sim/page.html ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the simulator page")
+list(APPEND AIP_BACKEND_SOURCES ${AIP_SIM_PAGE})
+
 add_library(aip
   diag/source.cpp
   diag/diagnostic.cpp
@@ -38,10 +49,7 @@ add_library(aip
   translate/translate.cpp
   codegen/registry.cpp
   codegen/trace.cpp
-  codegen/json/json.cpp
-  codegen/dot/dot.cpp
-  codegen/english/english.cpp
-  codegen/val2/val2.cpp
+  ${AIP_BACKEND_SOURCES}
   ../grammar/rules.cpp
   ../grammar/parse.cpp
   ../grammar/dump.cpp
@@ -63,6 +71,7 @@ add_library(aip::aip ALIAS aip)
 target_include_directories(aip PUBLIC
   $<BUILD_INTERFACE:${AIP_INCLUDE_ROOT}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(aip PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(aip PUBLIC fmt::fmt Boost::boost PRIVATE aip::warnings $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(aip PUBLIC ${AIP_SANITIZER_FLAGS})

@@ -1,21 +1,34 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that aip builds and tests with, only those that are missing.
 # Idempotent; costs one dpkg query when everything is already present.
-# Usage: scripts/install-deps.sh [PACKAGE...]   (extra packages a script needs, e.g. the fuzzer's)
+# Usage: scripts/install-deps.sh [--build] [PACKAGE...]
+#   --build: only what building aipc needs (the README's first command), not the tests' tools;
+#   PACKAGE: extra packages a script needs, e.g. the fuzzer's clang.
 set -euo pipefail
 
-packages=(
+# What building aipc needs, then what the tests need besides.
+build_packages=(
   cmake g++ make                       # toolchain
   libboost-dev libboost-graph-dev      # Spirit X3, Boost.Graph
   libfmt-dev                           # formatting
   libcli11-dev                         # command-line parsing (BSD-3)
   nlohmann-json3-dev                   # JSON output (MIT)
   libedit-dev                          # line editing for aip-repl (BSD; GNU readline is GPL)
+)
+test_packages=(
   libgtest-dev libgmock-dev            # unit tests
   libbenchmark-dev                     # benchmarks
   graphviz                             # renders the DOT output in tests
-  "$@"                                 # what the caller needs besides
+  chromium                             # runs the simulator page in tests (headless)
+  espeak-ng sox                        # speaks the English procedure (--speak); measures it in tests
+  python3-jsonschema                   # validates the JSON output against docs/schema in tests
 )
+if [ "${1:-}" = --build ]; then
+  shift
+  packages=("${build_packages[@]}" "$@")
+else
+  packages=("${build_packages[@]}" "${test_packages[@]}" "$@")
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -6,7 +6,10 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 build=${AIP_TEST_BUILD_DIR:-build-test}
 jobs=$(nproc)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAIP_WERROR=ON -DAIP_SANITIZE='address;undefined' >/dev/null
+# -O1 -g1: the sanitizers' usual optimisation and line tables for their reports, at half the compile
+# time of -O2 -g; no NDEBUG, so the libraries' own assertions are checked too.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' -DAIP_WERROR=ON \
+  -DAIP_SANITIZE='address;undefined' >/dev/null
 cmake --build "$build" -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -53,8 +53,9 @@ class OptionValues {
   std::map<std::string, std::string> values_;
 };
 
-/// A file a backend writes beside its main output (`OUT` + suffix), such as the simulator's
-/// command stream.
+/// A file a backend writes beside its main output, such as the simulator's command stream: OUT
+/// with its extension (the plugin's) replaced by the suffix, `pcb.html` → `pcb.commands.json`
+/// (OUT + suffix when OUT has another extension).
 struct Artifact {
   std::string suffix;  ///< `.commands.json`
   std::string content;

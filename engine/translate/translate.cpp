@@ -166,6 +166,7 @@ class Translator {
     const auto start = Clock::now();
     const model::Instance& agent = *out_.agent;
     out_.arm.assign(plan_.steps.size(), -1);
+    out_.arms.assign(plan_.steps.size(), {});
     out_.span.assign(plan_.steps.size(), {-1, -1});
     bind();
     if (!out_.rejections.empty()) return finish(start);
@@ -1113,8 +1114,23 @@ class Translator {
     out_.accepted = true;
     out_.stages = p.stages;
     out_.span = p.span;
+    out_.arms.assign(plan_.steps.size(), {});
+    std::vector<std::size_t> index(plan_.steps.size(), 0);
     for (std::size_t a = 0; a < primitives_.size(); ++a) {
-      out_.arm[static_cast<std::size_t>(primitives_[a])] = p.arms[a].empty() ? 0 : p.arms[a].front();
+      const auto x = static_cast<std::size_t>(primitives_[a]);
+      out_.arm[x] = p.arms[a].empty() ? 0 : p.arms[a].front();
+      out_.arms[x] = p.arms[a].empty() ? std::vector<int>{0} : p.arms[a];
+      index[x] = a;
+    }
+    // The writes of each stage, replayed from the initial state.
+    Overlay world(w_.initial);
+    for (const std::vector<int>& stage : p.stages) {
+      std::vector<StateWrite> writes;
+      for (int x : stage) {
+        for (auto& [f, v] : effects(world, x, p.arms[index[static_cast<std::size_t>(x)]])) writes.push_back({x, std::move(f), v});
+      }
+      for (const StateWrite& w : writes) world.set(w.fluent, {w.value, w.step}, nullptr);
+      out_.writes.push_back(std::move(writes));
     }
   }
 

@@ -64,6 +64,15 @@ struct TranslateStats {
   double milliseconds = 0;
 };
 
+/// A value the agent's plan writes as the translation simulated it: a plan step's effect, or
+/// one of the agent's own (`self.holding`, an arm's own when the fluent has the arm as its
+/// second argument).
+struct StateWrite {
+  int step = -1;             ///< the plan step whose effect it is
+  planner::Fluent fluent;    ///< ground
+  planner::ConstId value = 0;
+};
+
 /// The agent-dependent plan, or the rejection.
 struct AgentPlan {
   const model::Instance* agent = nullptr;
@@ -76,6 +85,10 @@ struct AgentPlan {
   int capacity = 1;                     ///< arms that act at the same time
   Ordering stages;                      ///< accepted: the schedule
   std::vector<int> arm;                 ///< per plan step: the arm of a scheduled primitive, else -1
+  std::vector<std::vector<int>> arms;   ///< per plan step: every arm a scheduled primitive is done with
+  /// accepted: per stage, what its steps write as it ends, each value read in the world as the
+  /// stage starts (the simulation the schedule was checked by, replayed).
+  std::vector<std::vector<StateWrite>> writes;
   std::vector<std::pair<int, int>> span;  ///< per plan step: its first and last stage (-1 if none)
   /// The agent-dependent network over the plan's steps: the plan's network with what the agent
   /// cannot do pruned, and (closure) the primitive relations the viable orderings realise.

@@ -29,3 +29,65 @@ add_test(NAME aipc.dot_outputs_render
          COMMAND ${CMAKE_COMMAND} -DDOT=${DOT_EXECUTABLE} -DCASES=${CMAKE_CURRENT_SOURCE_DIR}/aipc
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/render_dot.cmake)
 set_tests_properties(aipc.dot_outputs_render PROPERTIES LABELS "cli;golden")
+
+# The shipped procedures for every shipped agent with every target (matrix.cmake): each case a
+# golden, and a check that the cases are the whole matrix.
+file(GLOB AIPC_MATRIX CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/matrix/*.args)
+foreach(args_file IN LISTS AIPC_MATRIX)
+  get_filename_component(name ${args_file} NAME_WLE)
+  add_test(NAME matrix.${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/matrix/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
+  set_tests_properties(matrix.${name} PROPERTIES LABELS "cli;golden;matrix")
+endforeach()
+add_test(NAME matrix.complete
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DSOURCE=${PROJECT_SOURCE_DIR} -DMODE=check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/matrix.cmake)
+set_tests_properties(matrix.complete PROPERTIES LABELS "cli;matrix")
+
+# Every JSON output of the golden cases validates against its schema in docs/schema.
+find_program(AIP_PYTHON NAMES python3 REQUIRED)
+add_test(NAME aipc.json_outputs_validate
+         COMMAND ${AIP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py ${PROJECT_SOURCE_DIR}/docs/schema
+                 ${CMAKE_CURRENT_SOURCE_DIR}/aipc ${CMAKE_CURRENT_SOURCE_DIR}/matrix)
+set_tests_properties(aipc.json_outputs_validate PROPERTIES LABELS "cli;golden")
+
+# The simulator page in headless Chromium, for each example with an agent that does it.
+find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(NOT CHROMIUM_EXECUTABLE)
+  set(CHROMIUM_EXECUTABLE "")
+endif()
+foreach(run IN ITEMS "replace-pcb replace-board-7 puma-560" "replace-pcb replace-board-7 dual-arm-robot"
+                     "replace-pcb replace-board-7-by-task crew-novice" "replace-pump replace-pump-27 crew-expert"
+                     "change-filter change-bfe-3 simulator" "swap-oru swap-mbsu-1 crew-novice")
+  separate_arguments(run)
+  list(GET run 0 example)
+  list(GET run 1 problem)
+  list(GET run 2 agent)
+  add_test(NAME sim.browser.${problem}.${agent}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DCHROMIUM=${CHROMIUM_EXECUTABLE} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sim/${problem}.${agent} -DFILE=examples/${example}.aip
+                   -DPROBLEM=${problem} -DAGENT=${agent} -P ${CMAKE_CURRENT_SOURCE_DIR}/sim_browser.cmake)
+  set_tests_properties(sim.browser.${problem}.${agent} PROPERTIES LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
+
+# The spoken procedure (--speak), measured with sox where espeak-ng and sox are installed.
+find_program(ESPEAK_EXECUTABLE espeak-ng)
+find_program(SOXI_EXECUTABLE soxi)
+foreach(tool ESPEAK_EXECUTABLE SOXI_EXECUTABLE)
+  if(NOT ${tool})
+    set(${tool} "")
+  endif()
+endforeach()
+add_test(NAME aipc.speak
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/speak -DESPEAK=${ESPEAK_EXECUTABLE} -DSOXI=${SOXI_EXECUTABLE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/speak.cmake)
+set_tests_properties(aipc.speak PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+
+# The tutorial's commands print what it shows.
+add_test(NAME docs.tutorial
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DDOC=${PROJECT_SOURCE_DIR}/docs/tutorial.md
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorial
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.cmake)
+set_tests_properties(docs.tutorial PROPERTIES LABELS "cli;docs")

@@ -11,10 +11,10 @@
 
 namespace aip::codegen::testing {
 
-/// Generates `target` for a translated plan; with `errors`, the messages reported go there instead
-/// of failing the test.
-inline std::string generate(const translate::testing::Translated& t, const std::string& target,
-                            const std::map<std::string, std::string>& options = {}, std::string* errors = nullptr) {
+/// Generates `target` for a translated plan, with its side files; with `errors`, the messages
+/// reported go there instead of failing the test.
+inline Output generate_output(const translate::testing::Translated& t, const std::string& target,
+                              const std::map<std::string, std::string>& options = {}, std::string* errors = nullptr) {
   const Plugin* p = registry().find(target);
   OptionValues v;
   std::string error;
@@ -29,7 +29,13 @@ inline std::string generate(const translate::testing::Translated& t, const std::
   for (const diag::Diagnostic& x : diags.diagnostics()) {
     if (errors) *errors += x.message + "\n";
   }
-  return out.text;
+  return out;
+}
+
+/// The main output of `target` for a translated plan.
+inline std::string generate(const translate::testing::Translated& t, const std::string& target,
+                            const std::map<std::string, std::string>& options = {}, std::string* errors = nullptr) {
+  return generate_output(t, target, options, errors).text;
 }
 
 }  // namespace aip::codegen::testing

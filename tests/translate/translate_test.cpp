@@ -252,6 +252,34 @@ TEST(Translate, EndpointsOrderingIsAmongClosuresOnGeneratedHierarchies) {
   EXPECT_GE(accepted, 20);
 }
 
+// The writes the schedule was checked by, replayed from the initial state, satisfy every goal
+// condition of the plan (as the plan binds it), and name only objects.
+void expect_writes_reach_the_goal(const Translated& t, const std::string& what) {
+  const AgentPlan& r = t.result;
+  ASSERT_EQ(r.writes.size(), r.stages.size()) << what;
+  planner::State state = t.world.initial;
+  for (const auto& stage : r.writes) {
+    for (const StateWrite& w : stage) {
+      for (const planner::Term& a : w.fluent.args) EXPECT_FALSE(a.is_var()) << what;
+      state.set(w.fluent, w.value);
+    }
+  }
+  const planner::Plan& p = r.plan;
+  auto bound = [&](planner::Term x) {
+    if (x.is_var() && x.id < p.values.size()) x = p.values[x.id];
+    return x;
+  };
+  for (const planner::Literal& l : p.steps[1].subgoals) {
+    if (l.binding) continue;
+    planner::Fluent f{l.fluent.attr, {}};
+    for (const planner::Term& a : l.fluent.args) f.args.push_back(bound(a));
+    const planner::Term want = bound(l.value);
+    const std::optional<planner::ConstId> have = state.get(f);
+    ASSERT_TRUE(have.has_value()) << what << ": " << planner::to_string(*t.domain, p, l);
+    EXPECT_TRUE(planner::satisfies(t.domain->constants, *have, l.op, want.id)) << what << ": " << planner::to_string(*t.domain, p, l);
+  }
+}
+
 TEST(Translate, EveryShippedAgentOnEveryShippedProblemGetsAVerdictWithAReason) {
   const std::vector<std::pair<std::string, std::string>> agents{{"puma-560.aip", "puma-560"}, {"dual-arm-robot.aip", "dual-arm-robot"},
       {"dexterous-robot.aip", "dexterous-robot"}, {"crew.aip", "crew-novice"}, {"crew.aip", "crew-expert"}, {"simulator.aip", "simulator"}};
@@ -273,6 +301,7 @@ TEST(Translate, EveryShippedAgentOnEveryShippedProblemGetsAVerdictWithAReason) {
       auto t = translate_shipped(example, problem, file, agent);
       const bool want = std::find(expected.begin(), expected.end(), agent) != expected.end();
       EXPECT_EQ(t->result.accepted, want) << problem << " " << agent << "\n" << t->reasons();
+      if (t->result.accepted) expect_writes_reach_the_goal(*t, problem + " for " + agent);
       if (!want) {
         EXPECT_FALSE(t->result.rejections.empty());
         for (const Rejection& r : t->result.rejections) EXPECT_NE(r.message.find(agent), std::string::npos) << r.message;

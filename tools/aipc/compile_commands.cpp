@@ -8,8 +8,10 @@
 #include <fmt/format.h>
 
 #include "aip/codegen/codegen.hpp"
+#include "aip/codegen/english/english.hpp"
 #include "aip/support/file.hpp"
 #include "aip/support/suggest.hpp"
+#include "speak.hpp"
 #include "translate_commands.hpp"
 
 namespace aip::cli {
@@ -20,6 +22,7 @@ struct CompileArgs {
   TranslateArgs translation;
   std::string target;
   std::vector<std::string> options;  ///< NAME=VALUE
+  std::string speak;                 ///< english: the WAV file to speak the procedure into
 };
 
 const codegen::Plugin* find_target(Driver& d, const std::string& key) {
@@ -58,10 +61,24 @@ std::optional<codegen::OptionValues> target_options(Driver& d, const codegen::Pl
   return out;
 }
 
+// Where an artifact goes: beside OUT, OUT's extension (the target's) replaced by the artifact's
+// suffix: `-o pcb.html` puts the command stream in `pcb.commands.json`.
+std::string artifact_path(const std::string& output, const codegen::Plugin& p, const codegen::Artifact& a) {
+  const std::string& ext = p.extension;
+  if (!ext.empty() && output.size() > ext.size() && output.compare(output.size() - ext.size(), ext.size(), ext) == 0) {
+    return output.substr(0, output.size() - ext.size()) + a.suffix;
+  }
+  return output + a.suffix;
+}
+
 int compile(Driver& d, const CompileArgs& args) {
   // The target and its options first: a typo there should not wait for the planner.
   const codegen::Plugin* target = find_target(d, args.target);
   std::optional<codegen::OptionValues> options = target ? target_options(d, *target, args.options) : std::nullopt;
+  if (target && !args.speak.empty() && target->key != "english") {
+    d.diags.report(diag::DiagId::speak_needs_english, {}, target->key);
+    target = nullptr;
+  }
   if (!target || !options) {
     d.flush_diagnostics();
     return static_cast<int>(Exit::usage);
@@ -87,10 +104,19 @@ int compile(Driver& d, const CompileArgs& args) {
     return static_cast<int>(Exit::usage);
   }
   for (const codegen::Artifact& a : out.artifacts) {
-    if (auto err = support::write_file_atomically(d.options.output + a.suffix, a.content)) {
-      d.diags.report(diag::DiagId::cannot_write, {}, d.options.output + a.suffix, *err);
+    const std::string path = artifact_path(d.options.output, *target, a);
+    if (auto err = support::write_file_atomically(path, a.content)) {
+      d.diags.report(diag::DiagId::cannot_write, {}, path, *err);
       d.flush_diagnostics();
       return static_cast<int>(Exit::cannot_create);
+    }
+  }
+  if (!args.speak.empty()) {
+    if (auto err = speak_to_wav(codegen::speakable(out.text), args.speak)) {
+      if (err->missing) d.diags.report(diag::DiagId::speak_no_espeak, {});
+      else d.diags.report(diag::DiagId::speak_failed, {}, args.speak, err->message);
+      d.flush_diagnostics();
+      return static_cast<int>(err->missing ? Exit::unavailable : Exit::cannot_create);
     }
   }
   const bool written = d.emit(out.text);
@@ -107,6 +133,8 @@ void add_compile_commands(CLI::App& app, Driver& driver, int& exit_code) {
   c->add_option("--agent", args->translation.agent, "the agent (one the files define, or a shipped one)")->required();
   c->add_option("--target", args->target, "the code generator (aipc --list-targets)")->required();
   c->add_option("-O,--option", args->options, "a target's option, NAME=VALUE (repeatable)")->type_name("NAME=VALUE");
+  c->add_option("--speak", args->speak, "english: also speak the procedure into this WAV file (needs espeak-ng)")
+      ->type_name("FILE.wav");
   c->callback([&driver, &exit_code, args] { exit_code = compile(driver, *args); });
 
   app.add_flag_callback("--list-targets", [] {

@@ -22,6 +22,7 @@ enum class Exit : int {
   usage = 64,       ///< EX_USAGE: bad command line
   data_error = 65,  ///< EX_DATAERR: the input has errors
   no_input = 66,    ///< EX_NOINPUT: an input file cannot be read
+  unavailable = 69,  ///< EX_UNAVAILABLE: a program it needs is not installed
   software = 70,    ///< EX_SOFTWARE: an internal error
   cannot_create = 73,  ///< EX_CANTCREAT: the output cannot be written
 };

@@ -1,6 +1,7 @@
 // The english backend: a crew procedure in the style of space-operations procedures, at the
 // level of detail the crewmember's skill calls for.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -8,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "aip/codegen/english/english.hpp"
 #include "aip/codegen/register.hpp"
 #include "aip/codegen/trace.hpp"
 
@@ -31,11 +33,15 @@ std::string spoken_quantity(const model::Quantity& q) {
   return fmt::format("{:g}", q.si);
 }
 
-std::string spoken(const model::Value& v) {
+}  // namespace
+
+std::string spoken_value(const model::Value& v) {
   if (v.kind == model::Value::Kind::quantity) return spoken_quantity(v.quantity);
   if (v.kind == model::Value::Kind::boolean) return v.boolean ? "yes" : "no";
   return model::to_string(v);
 }
+
+namespace {
 
 std::string capitalised(std::string s) {
   if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
@@ -89,7 +95,7 @@ class English {
 
   std::string arg_text(const planner::Term& t) const {
     const model::Value* v = argument_value(d_, p_, t);
-    return v ? spoken(*v) : planner::to_string(d_, p_, t);
+    return v ? spoken_value(*v) : planner::to_string(d_, p_, t);
   }
 
   std::vector<std::string> args(int s) const {
@@ -134,11 +140,11 @@ class English {
           if (!seen.insert(o->name).second || o->is_agent) continue;
           std::string where;
           if (auto it = o->values.find("location"); it != o->values.end() && it->second.kind == model::Value::Kind::object) {
-            where = ", at " + spoken(it->second);
+            where = ", at " + spoken_value(it->second);
           }
           std::string mass;
           if (auto it = o->values.find("mass"); it != o->values.end() && it->second.kind == model::Value::Kind::quantity) {
-            mass = ", " + spoken(it->second);
+            mass = ", " + spoken_value(it->second);
           }
           const std::string kind = o->characteristics.empty() ? "object" : o->characteristics.front()->name;
           out += fmt::format("  {:<20} {}{}{}\n", o->name, kind, mass, where);
@@ -182,7 +188,7 @@ class English {
         auto it = o->values.find("max-force");
         if (it == o->values.end() || it->second.kind != model::Value::Kind::quantity) continue;
         if (!cautioned.insert(o->name).second) continue;
-        out += fmt::format("CAUTION\n  {} is fragile: apply no more than {} to it.\n\n", capitalised(o->name), spoken(it->second));
+        out += fmt::format("CAUTION\n  {} is fragile: apply no more than {} to it.\n\n", capitalised(o->name), spoken_value(it->second));
       }
     }
     return out;
@@ -261,7 +267,79 @@ class EnglishBackend final : public Backend {
   }
 };
 
+bool is_number(const std::string& w) {
+  return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == '-'; }) &&
+         std::any_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// A unit after a number, spelt out.
+const char* unit_word(const std::string& w) {
+  static const std::map<std::string, const char*> units{
+      {"mm", "millimetres"}, {"m", "metres"}, {"kg", "kilograms"}, {"N", "newtons"}, {"N·m", "newton metres"}, {"s", "seconds"}};
+  auto it = units.find(w);
+  return it == units.end() ? nullptr : it->second;
+}
+
+std::string spoken_line(std::string line) {
+  // Traces, `[remove-1 file:line:col]`, are for the reader.
+  if (auto open = line.find("   ["); open != std::string::npos) line.erase(open);
+  std::vector<std::string> words;
+  std::string w;
+  for (char c : line + " ") {
+    if (c == ' ' || c == '\t') {
+      if (!w.empty()) words.push_back(w);
+      w.clear();
+    } else {
+      w += c;
+    }
+  }
+  if (words.empty()) return {};
+  std::string out;
+  bool first = true;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    std::string x = words[i];
+    if (first && x.size() > 1 && x.back() == '.' && is_number(x.substr(0, x.size() - 1))) {
+      x = "Step " + x;
+    } else if (x == "√") {
+      x = "Check:";
+    } else if (const char* u = i > 0 && is_number(words[i - 1]) ? unit_word(x.back() == '.' || x.back() == ',' ? x.substr(0, x.size() - 1) : x) : nullptr) {
+      const char last = x.back();
+      x = u;
+      if (last == '.' || last == ',') x += last;
+    } else {
+      // `board-7` and `attached-to` are read as words; degrees are said.
+      const std::string degree = "°";
+      for (std::size_t at; (at = x.find(degree)) != std::string::npos;) x.replace(at, degree.size(), " degrees");
+      std::replace(x.begin(), x.end(), '-', ' ');
+      std::replace(x.begin(), x.end(), '_', ' ');
+      if (std::all_of(x.begin(), x.end(), [](unsigned char c) { return !std::islower(c); })) {
+        std::transform(x.begin(), x.end(), x.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        x = capitalised(x);
+      }
+    }
+    out += (first ? "" : " ") + x;
+    first = false;
+  }
+  const char end = out.back();
+  if (end != '.' && end != ':' && end != '?' && end != '!') out += '.';
+  return out;
+}
+
 }  // namespace
+
+std::string speakable(const std::string& text) {
+  std::string out, line;
+  for (char c : text + "\n") {
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    std::string said = spoken_line(line);
+    if (!said.empty()) out += said + "\n";
+    line.clear();
+  }
+  return out;
+}
 
 void register_english(Registry& r) {
   r.add({"english", "English crew procedure",

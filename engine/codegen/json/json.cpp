@@ -72,6 +72,12 @@ nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::Plan
   return j;
 }
 
+nlohmann::ordered_json arms_from_one(const std::vector<int>& arms) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int x : arms) a.push_back(x + 1);
+  return a;
+}
+
 nlohmann::ordered_json translation_object(const planner::Domain& d, const model::Problem& problem, const translate::AgentPlan& r,
                                           const diag::SourceManager& sources) {
   const planner::Plan& p = r.plan;
@@ -96,6 +102,7 @@ nlohmann::ordered_json translation_object(const planner::Domain& d, const model:
       st.push_back({{"step", ps.name},
                     {"call", planner::call_text(d, p, ps)},
                     {"arm", r.arm[static_cast<std::size_t>(s)] + 1},
+                    {"arms", arms_from_one(r.arms[static_cast<std::size_t>(s)])},
                     {"within", within(p, s)},
                     {"source", position(sources, origin(p, s))}});
     }

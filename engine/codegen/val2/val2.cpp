@@ -11,6 +11,7 @@
 
 #include "aip/codegen/register.hpp"
 #include "aip/codegen/trace.hpp"
+#include "aip/codegen/val2/val2.hpp"
 
 namespace aip::codegen {
 
@@ -30,19 +31,6 @@ std::string val2_quantity(const model::Quantity& q) {
     case model::Dimension::angle: return number(q.si * 180.0 / std::numbers::pi);
     default: return number(q.si);
   }
-}
-
-// `rack-1-front` → `rack.1.front`, cut to 15 characters.
-std::string val2_name(const std::string& name) {
-  std::string out;
-  for (char c : name) {
-    const auto u = static_cast<unsigned char>(c);
-    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : '.';
-  }
-  if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "l." + out;
-  if (out.size() > max_name) out.resize(max_name);
-  while (!out.empty() && out.back() == '.') out.pop_back();
-  return out;
 }
 
 bool is_motion(const std::string& line) {
@@ -76,8 +64,11 @@ class Val2 {
                             position(in_.sources, origin(p_, s)));
         const model::Emit* e = st.primitive ? find_emit(agent_, "val2", st.primitive) : nullptr;
         if (!e) {
-          diags_.report(diag::DiagId::codegen_no_instruction, agent_.where, agent_.name,
-                        st.primitive ? st.primitive->name : st.name, "val2");
+          // Once per primitive: the model lacks it, whichever steps use it.
+          if (missing_.insert(st.primitive).second) {
+            diags_.report(diag::DiagId::codegen_no_instruction, agent_.where, agent_.name,
+                          st.primitive ? st.primitive->name : st.name, "val2");
+          }
           continue;
         }
         const std::vector<const model::Instance*> named = step_objects(d_, p_, st);
@@ -168,6 +159,7 @@ class Val2 {
   std::map<std::string, const model::Instance*> owner_;
   std::map<const model::Instance*, std::string> where_;
   std::set<std::string> used_;
+  std::set<const model::Primitive*> missing_;
 };
 
 class Val2Backend final : public Backend {
@@ -178,6 +170,24 @@ class Val2Backend final : public Backend {
 };
 
 }  // namespace
+
+std::string val2_name(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : '.';
+  }
+  if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = "l." + out;
+  if (out.size() > max_name) out.resize(max_name);
+  while (!out.empty() && out.back() == '.') out.pop_back();
+  return out;
+}
+
+std::string val2_value(const model::Value& v) {
+  if (v.kind == model::Value::Kind::object && v.object) return val2_name(v.object->name);
+  if (v.kind == model::Value::Kind::quantity) return val2_quantity(v.quantity);
+  return model::to_string(v);
+}
 
 void register_val2(Registry& r) {
   r.add({"val2", "VAL II program",
