@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -286,6 +287,7 @@ class Translator {
       arm_consts_.push_back(d_.constants.intern(v));
     }
     const Symbol hands_needed = d_.symbols.intern("hands-needed");
+    location_ = d_.symbols.intern("location");
     for (std::size_t i = 2; i < plan_.steps.size(); ++i) {
       const planner::PlanStep& s = plan_.steps[i];
       StepModel& m = steps_[i];
@@ -579,6 +581,15 @@ class Translator {
                            nullptr};
           }
         }
+        // ... and works in one place: steps on objects at places farther apart than its reach
+        // are not done at once.
+        const std::optional<ConstId> at_x = place_of(p, x), at_y = place_of(p, y);
+        if (at_x && at_y && !within_reach(*at_x, *at_y)) {
+          return Failure{Rejection::Kind::simultaneity, x, y,
+                         fmt::format("{} works at {} and {} at {}, farther apart than {} reaches, so they cannot be done at the same time",
+                                     name(x), value_text(at_x), name(y), value_text(at_y), out_.agent->name),
+                         nullptr};
+        }
       }
     }
     // The world: every condition holds as the stage starts, on arms of its own for each step.
@@ -651,6 +662,38 @@ class Translator {
       if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
     }
     return out;
+  }
+
+  // Where step `s`'s patient is as the ordering stands: its `location`, if that is a place.
+  std::optional<ConstId> place_of(const Progress& p, int s) const {
+    const std::optional<ConstId> o = patient(s);
+    if (!o) return std::nullopt;
+    const std::optional<ConstId> at = p.world.get(Fluent{location_, {Term::constant(*o)}});
+    if (!at || d_.constants.value(*at).kind != model::Value::Kind::object) return std::nullopt;
+    return at;
+  }
+
+  // Whether the agent can work at places a and b at once: both hands within one arm's reach of
+  // each other (the places' coordinates no farther apart than the agent's `reach`); without
+  // coordinates or a reach, only at one place.
+  bool within_reach(ConstId a, ConstId b) const {
+    if (a == b) return true;
+    auto coordinates = [&](ConstId c) -> const model::Value* {
+      const model::Instance* o = d_.constants.value(c).object;
+      if (!o) return nullptr;
+      auto it = o->values.find("coordinates");
+      return it != o->values.end() && it->second.kind == model::Value::Kind::position ? &it->second : nullptr;
+    };
+    const model::Value* pa = coordinates(a);
+    const model::Value* pb = coordinates(b);
+    auto reach = out_.agent->values.find("reach");
+    if (!pa || !pb || reach == out_.agent->values.end() || reach->second.kind != model::Value::Kind::quantity) return false;
+    double squared = 0;
+    for (std::size_t i = 0; i < std::min(pa->position.size(), pb->position.size()); ++i) {
+      const double dx = pa->position[i].si - pb->position[i].si;
+      squared += dx * dx;
+    }
+    return std::sqrt(squared) <= reach->second.quantity.si;
   }
 
   std::optional<ConstId> patient(int s) const {
@@ -1161,6 +1204,7 @@ class Translator {
   std::vector<temporal::Edge> changed_;
   std::set<Symbol> per_arm_;           ///< agent properties each arm has its own of
   std::vector<ConstId> arm_consts_;    ///< per arm: the constant that names it in a fluent
+  Symbol location_ = 0;                ///< `location`: where an object is
   std::vector<std::pair<Fluent, std::optional<Write>>> journal_;
   std::size_t deepest_ = 0;
   std::vector<Failure> failures_;

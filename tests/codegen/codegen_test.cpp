@@ -97,7 +97,8 @@ TEST(English, WarnsOfPowerBeforeTheStepThatNeedsItOffAndCautionsOfFragileObjects
 
 TEST(English, SpellsOutConcurrencyOnlyForAnAgentWithTwoHands) {
   auto puma = translate_shipped("examples/replace-pcb", "replace-board-7", "puma-560.aip", "puma-560");
-  auto crew = translate_shipped("examples/replace-pcb", "replace-board-7", "crew.aip", "crew-novice");
+  // The two bolts of the switching unit, side by side, may be turned at once.
+  auto crew = translate_shipped("examples/swap-oru", "swap-mbsu-1-by-task", "crew.aip", "crew-novice");
   ASSERT_TRUE(puma->result.accepted && crew->result.accepted);
   EXPECT_EQ(generate(*puma, "english").find("may be done at the same time"), std::string::npos);
   const std::string text = generate(*crew, "english");

@@ -83,8 +83,8 @@ TEST(Sim, TheCommandStreamPlaysTheScheduleToTheGoal) {
   }
 }
 
-TEST(Sim, TheTwoArmedRobotsStagesHoldTwoStepsOnTwoArms) {
-  auto t = translate_shipped("examples/replace-pcb", "replace-board-7", "dual-arm-robot.aip", "dual-arm-robot");
+TEST(Sim, StagesOfTwoStepsHoldThemOnTwoArms) {
+  auto t = translate_shipped("examples/replace-pcb", "replace-board-7", "simulator.aip", "simulator");
   ASSERT_TRUE(t->result.accepted) << t->reasons();
   const Json s = Json::parse(generate(*t, "sim", {{"output", "commands"}}));
   bool together = false;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <fmt/format.h>
@@ -52,24 +53,62 @@ TEST(Translate, TheHeavyPumpIsAcceptedForTheCrewAndRejectedForThePumaOnPayload) 
   EXPECT_EQ(it->kind, Rejection::Kind::physical);
 }
 
-TEST(Translate, TheOneArmedRobotIsResequencedAndTheTwoArmedOnesKeepSimultaneousSteps) {
-  for (const char* problem : {"replace-board-7"}) {
+// The greatest distance between the places of the objects that the steps of one stage act on,
+// following where the stages before moved them (metres; 0 for stages of one step).
+double widest_reach(const Translated& t) {
+  const AgentPlan& r = t.result;
+  const planner::Domain& d = *t.domain;
+  const planner::Symbol location = t.domain->symbols.intern("location");
+  planner::State state = t.world.initial;
+  double widest = 0;
+  for (std::size_t k = 0; k < r.stages.size(); ++k) {
+    std::vector<const model::Value*> places;
+    for (int s : r.stages[k]) {
+      const planner::PlanStep& st = r.plan.steps[static_cast<std::size_t>(s)];
+      if (st.args.empty()) continue;
+      planner::Term o = st.args[0];
+      if (o.is_var()) o = r.plan.values[o.id];
+      const auto at = state.get(planner::Fluent{location, {o}});
+      if (!at || d.constants.value(*at).kind != model::Value::Kind::object) continue;
+      const model::Instance* place = d.constants.value(*at).object;
+      places.push_back(&place->values.at("coordinates"));
+    }
+    for (const model::Value* a : places) {
+      for (const model::Value* b : places) {
+        double squared = 0;
+        for (std::size_t i = 0; i < 3; ++i) squared += std::pow(a->position[i].si - b->position[i].si, 2);
+        widest = std::max(widest, std::sqrt(squared));
+      }
+    }
+    for (const StateWrite& w : r.writes[k]) state.set(w.fluent, w.value);
+  }
+  return widest;
+}
+
+TEST(Translate, TheOneArmedRobotIsResequencedAndTwoArmedOnesWorkTwoPlacesOnlyWithinReach) {
+  for (const char* problem : {"replace-board-7", "replace-boards-2-and-7"}) {
     auto puma = translate_shipped("examples/replace-pcb", problem, "puma-560.aip", "puma-560");
     ASSERT_TRUE(puma->result.accepted) << problem << "\n" << puma->reasons();
     EXPECT_EQ(widest_stage(puma->result), 1U) << problem;  // one arm: one step at a time
     EXPECT_FALSE(puma->result.pruned.empty()) << problem;  // relations allowing overlap narrowed
-    for (const auto& [file, agent] : std::vector<std::pair<std::string, std::string>>{{"dual-arm-robot.aip", "dual-arm-robot"},
-                                                                                       {"crew.aip", "crew-novice"}}) {
+    // Two arms: steps at once only at places within the agent's reach of each other (0.72 m for
+    // the robot, 0.7 m for a crewmember; the spares bag is 1.3 m from the rack). The simulator
+    // reaches everywhere and keeps the plan's simultaneous steps.
+    for (const auto& [file, agent, reach] : std::vector<std::tuple<std::string, std::string, double>>{
+             {"dual-arm-robot.aip", "dual-arm-robot", 0.72}, {"crew.aip", "crew-novice", 0.7}, {"simulator.aip", "simulator", 1000}}) {
       auto two = translate_shipped("examples/replace-pcb", problem, file, agent);
       ASSERT_TRUE(two->result.accepted) << agent << "\n" << two->reasons();
-      EXPECT_EQ(widest_stage(two->result), 2U) << agent;
-      EXPECT_LT(two->result.stages.size(), puma->result.stages.size()) << agent;
+      EXPECT_LE(widest_reach(*two), reach) << problem << " " << agent;
       EXPECT_EQ(steps_in(two->result), steps_in(puma->result));
-      // Steps at one time are on different arms.
       for (const auto& stage : two->result.stages) {
-        if (stage.size() == 2) {
+        if (stage.size() == 2) {  // on different arms
           EXPECT_NE(two->result.arm[static_cast<std::size_t>(stage[0])], two->result.arm[static_cast<std::size_t>(stage[1])]);
         }
+      }
+      if (agent == "simulator" && std::string(problem) == "replace-board-7") {
+        EXPECT_EQ(widest_stage(two->result), 2U);
+        EXPECT_GT(widest_reach(*two), 0.72);  // what the others may not do
+        EXPECT_LT(two->result.stages.size(), puma->result.stages.size());
       }
     }
   }
