@@ -19,8 +19,11 @@ scripts/install-deps.sh clang-14 libclang-rt-14-dev
 cxx=$(command -v clang++ || command -v clang++-14)
 cc=$(command -v clang || command -v clang-14)
 export CC=$cc CXX=$cxx
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' -DAIP_BUILD_FUZZERS=ON \
-  -DAIP_BUILD_TOOLS=OFF -DAIP_BUILD_BENCHMARKS=OFF >/dev/null
+# A folder configured for fuzzing already (the test command's) is used as it is.
+if ! grep -qs '^AIP_BUILD_FUZZERS:BOOL=ON' "$build/CMakeCache.txt"; then
+  cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' \
+    -DAIP_BUILD_FUZZERS=ON -DAIP_BUILD_TOOLS=OFF -DAIP_BUILD_BENCHMARKS=OFF >/dev/null
+fi
 cmake --build "$build" --target aip_parse_fuzz -j"$(nproc)"
 fuzzer="$build/tests/fuzz/aip_parse_fuzz"
 

@@ -27,7 +27,7 @@ set_tests_properties(docs.language_examples PROPERTIES LABELS "cli;docs")
 find_program(DOT_EXECUTABLE dot REQUIRED)
 add_test(NAME aipc.dot_outputs_render
          COMMAND ${CMAKE_COMMAND} -DDOT=${DOT_EXECUTABLE} -DCASES=${CMAKE_CURRENT_SOURCE_DIR}/aipc
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/render_dot.cmake)
+                 -DMORE=${CMAKE_CURRENT_SOURCE_DIR}/matrix -P ${CMAKE_CURRENT_SOURCE_DIR}/render_dot.cmake)
 set_tests_properties(aipc.dot_outputs_render PROPERTIES LABELS "cli;golden")
 
 # The shipped procedures for every shipped agent with every target (matrix.cmake): each case a

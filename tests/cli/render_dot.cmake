@@ -1,14 +1,23 @@
 # Renders the expected output of every golden case that writes Graphviz (--format dot, --target
 # dot) with `dot -Tsvg` and fails on any Graphviz error or warning.
-#   cmake -DDOT=dot -DCASES=tests/cli/aipc -P render_dot.cmake
-file(GLOB cases ${CASES}/*.args)
+#   cmake -DDOT=dot -DCASES=tests/cli/aipc [-DMORE=tests/cli/matrix] -P render_dot.cmake
+# Cases that fail (a .code file: a rejected agent, say) have no graph to render.
+set(globs ${CASES}/*.args)
+if(MORE)
+  list(APPEND globs ${MORE}/*.args)
+endif()
+file(GLOB cases ${globs})
 set(n 0)
 foreach(args_file IN LISTS cases)
   file(READ ${args_file} args)
   if(NOT args MATCHES "--format dot|--target dot")
     continue()
   endif()
-  string(REGEX REPLACE "\\.args$" ".out" out_file ${args_file})
+  string(REGEX REPLACE "\\.args$" "" base ${args_file})
+  if(EXISTS ${base}.code)
+    continue()
+  endif()
+  set(out_file ${base}.out)
   execute_process(COMMAND ${DOT} -Tsvg ${out_file} OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE code)
   if(NOT code EQUAL 0 OR NOT err STREQUAL "")
     message(FATAL_ERROR "Graphviz refuses ${out_file} (exit ${code}):\n${err}")
