@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -70,9 +71,10 @@ class Stream {
     j["agent"] = agent_json();
     j["frame"] = {{"units", "m"}, {"x", "along"}, {"y", "out of the face"}, {"z", "up"}};
     // The state that changes: every fluent a stage writes.
+    std::unordered_set<planner::Fluent, planner::FluentHash> seen;
     for (const auto& stage : r_.writes) {
       for (const translate::StateWrite& w : stage) {
-        if (std::find(dynamic_.begin(), dynamic_.end(), w.fluent) == dynamic_.end()) dynamic_.push_back(w.fluent);
+        if (seen.insert(w.fluent).second) dynamic_.push_back(w.fluent);
       }
     }
     j["objects"] = objects_json();
@@ -103,8 +105,7 @@ class Stream {
     return {{"name", agent_.name}, {"arms", r_.capacity}, {"is", std::move(is)}, {"source", position(in_.sources, agent_.where)}};
   }
 
-  // Every object the world places (it has coordinates, or a location that has them), with what
-  // a renderer draws it by.
+  // Every object of the world but the agents, with what a renderer draws it by.
   Json objects_json() const {
     Json out = Json::array();
     for (const model::Instance* o : in_.world.objects) {
