@@ -254,11 +254,11 @@ class Stream {
   Json tasks_json() const {
     Json out = Json::array();
     const Hierarchy h(p_);
-    std::vector<std::pair<int, int>> todo;
-    for (int t : h.top) todo.emplace_back(t, 0);
-    while (!todo.empty()) {
-      const auto [s, depth] = todo.front();
-      todo.erase(todo.begin());
+    // Breadth first, outermost first: the queue is the list itself, read from the front.
+    std::vector<std::pair<int, int>> queue;
+    for (int t : h.top) queue.emplace_back(t, 0);
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const auto [s, depth] = queue[next];  // a copy: the list grows below
       const planner::PlanStep& st = p_.steps[static_cast<std::size_t>(s)];
       const auto span = r_.span[static_cast<std::size_t>(s)];
       if (st.task && span.first >= 0) {
@@ -266,7 +266,7 @@ class Stream {
                        {"first", span.first}, {"last", span.second},
                        {"parent", st.parent >= 0 ? Json(p_.steps[static_cast<std::size_t>(st.parent)].name) : Json(nullptr)}});
       }
-      for (int c : h.children[static_cast<std::size_t>(s)]) todo.emplace_back(c, depth + 1);
+      for (int c : h.children[static_cast<std::size_t>(s)]) queue.emplace_back(c, depth + 1);
     }
     return out;
   }
