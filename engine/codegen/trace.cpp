@@ -67,9 +67,12 @@ std::vector<std::string> fill(const model::Emit& e, const std::vector<std::strin
   return out;
 }
 
+planner::Term bound_term(const planner::Plan& p, planner::Term t) {
+  return t.is_var() && t.id < p.values.size() ? p.values[t.id] : t;
+}
+
 const model::Value* argument_value(const planner::Domain& d, const planner::Plan& p, const planner::Term& t) {
-  planner::Term b = t;
-  if (b.is_var() && b.id < p.values.size()) b = p.values[b.id];
+  const planner::Term b = bound_term(p, t);
   return b.is_var() ? nullptr : &d.constants.value(b.id);
 }
 

@@ -34,6 +34,9 @@ namespace aip::codegen {
 /// The emit's lines with each `{PARAM?}` replaced by the argument in its position.
 [[nodiscard]] std::vector<std::string> fill(const model::Emit& e, const std::vector<std::string>& args);
 
+/// A term as bound in the plan: its constant, or the variable itself when it is left free.
+[[nodiscard]] planner::Term bound_term(const planner::Plan& p, planner::Term t);
+
 /// A step argument's model value as bound in the plan; nullptr for a variable left free.
 [[nodiscard]] const model::Value* argument_value(const planner::Domain& d, const planner::Plan& p, const planner::Term& t);
 

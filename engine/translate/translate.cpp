@@ -288,6 +288,9 @@ class Translator {
     }
     const Symbol hands_needed = d_.symbols.intern("hands-needed");
     location_ = d_.symbols.intern("location");
+    if (auto r = agent.values.find("reach"); r != agent.values.end() && r->second.kind == model::Value::Kind::quantity) {
+      reach_ = r->second.quantity.si;
+    }
     for (std::size_t i = 2; i < plan_.steps.size(); ++i) {
       const planner::PlanStep& s = plan_.steps[i];
       StepModel& m = steps_[i];
@@ -686,14 +689,13 @@ class Translator {
     };
     const model::Value* pa = coordinates(a);
     const model::Value* pb = coordinates(b);
-    auto reach = out_.agent->values.find("reach");
-    if (!pa || !pb || reach == out_.agent->values.end() || reach->second.kind != model::Value::Kind::quantity) return false;
+    if (!pa || !pb || !reach_) return false;
     double squared = 0;
     for (std::size_t i = 0; i < std::min(pa->position.size(), pb->position.size()); ++i) {
       const double dx = pa->position[i].si - pb->position[i].si;
       squared += dx * dx;
     }
-    return std::sqrt(squared) <= reach->second.quantity.si;
+    return std::sqrt(squared) <= *reach_;
   }
 
   std::optional<ConstId> patient(int s) const {
@@ -1205,6 +1207,7 @@ class Translator {
   std::set<Symbol> per_arm_;           ///< agent properties each arm has its own of
   std::vector<ConstId> arm_consts_;    ///< per arm: the constant that names it in a fluent
   Symbol location_ = 0;                ///< `location`: where an object is
+  std::optional<double> reach_;        ///< the agent's reach, metres, if it gives one
   std::vector<std::pair<Fluent, std::optional<Write>>> journal_;
   std::size_t deepest_ = 0;
   std::vector<Failure> failures_;

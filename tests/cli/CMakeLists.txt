@@ -89,10 +89,10 @@ set_tests_properties(aipc.speak PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME docs.tutorial
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DDOC=${PROJECT_SOURCE_DIR}/docs/tutorial.md
                  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorial
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.cmake)
 set_tests_properties(docs.tutorial PROPERTIES LABELS "cli;docs")
 add_test(NAME docs.backends
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DDOC=${PROJECT_SOURCE_DIR}/docs/backends.md
                  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/backends_doc
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.cmake)
 set_tests_properties(docs.backends PROPERTIES LABELS "cli;docs")

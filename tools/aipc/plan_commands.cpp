@@ -28,7 +28,6 @@ struct PlanArgs {
   bool explain = false;
 };
 
-
 // The hierarchy, each step under its parent, then the relations between siblings.
 std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
   const planner::Plan& p = r.plan;

@@ -11,7 +11,6 @@ namespace aip::codegen {
 
 namespace {
 
-
 nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem,
                                    const diag::SourceManager& sources) {
   const planner::Plan& p = r.plan;

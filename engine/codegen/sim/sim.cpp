@@ -192,9 +192,9 @@ class Stream {
   }
 
   // A term's constant as bound in the plan; nullopt for a variable left free.
-  std::optional<planner::ConstId> bound(planner::Term t) const {
-    if (t.is_var() && t.id < p_.values.size()) t = p_.values[t.id];
-    return t.is_var() ? std::nullopt : std::optional<planner::ConstId>(t.id);
+  std::optional<planner::ConstId> bound(const planner::Term& t) const {
+    const planner::Term b = bound_term(p_, t);
+    return b.is_var() ? std::nullopt : std::optional<planner::ConstId>(b.id);
   }
 
   Json step_json(int s, std::size_t stage) {

@@ -128,10 +128,8 @@ class Val2 {
           out.push_back(it->second);
           used_.insert(it->second);
         }
-      } else if (v->kind == model::Value::Kind::quantity) {
-        out.push_back(val2_quantity(v->quantity));
       } else {
-        out.push_back(model::to_string(*v));
+        out.push_back(val2_value(*v));
       }
     }
     return out;

@@ -3,7 +3,7 @@
 # together); a line "…" in an output stands for any lines. The commands run in a fresh folder
 # that links the tree's stdlib, agents, examples and docs, with aipc first on PATH; every .aip
 # file of DOC's own folder (docs/tutorial/ for docs/tutorial.md) must appear in the page whole.
-#   cmake -DPROGRAM=aipc -DDOC=docs/tutorial.md -DSOURCE=<tree> -DWORK=<dir> -P tutorial.cmake
+#   cmake -DPROGRAM=aipc -DDOC=docs/tutorial.md -DSOURCE=<tree> -DWORK=<dir> -P doc_commands.cmake
 cmake_minimum_required(VERSION 3.20)  # policies of a current CMake in script mode
 file(READ ${DOC} text)
 file(REMOVE_RECURSE ${WORK})
