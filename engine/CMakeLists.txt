@@ -1,6 +1,6 @@
 # libaip: the engine. Public headers are included as <aip/STAGE/...>; in the build tree an include
 # folder of links maps aip/STAGE onto engine/STAGE, and installation copies them to the same names.
-set(AIP_STAGES diag support temporal model planner translate codegen)
+set(AIP_STAGES diag support temporal model planner translate codegen pipeline)
 set(AIP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${AIP_INCLUDE_ROOT}/aip)
 foreach(stage IN LISTS AIP_STAGES)
@@ -49,6 +49,8 @@ add_library(aip
   translate/translate.cpp
   codegen/registry.cpp
   codegen/trace.cpp
+  pipeline/compilation.cpp
+  pipeline/report.cpp
   ${AIP_BACKEND_SOURCES}
   ../grammar/rules.cpp
   ../grammar/parse.cpp
@@ -72,6 +74,9 @@ target_include_directories(aip PUBLIC
   $<BUILD_INTERFACE:${AIP_INCLUDE_ROOT}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(aip PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# Where the .aip libraries are looked for when no program beside them says (support::data_root).
+set_property(SOURCE support/file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  AIP_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aip" AIP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(aip PUBLIC fmt::fmt Boost::boost PRIVATE aip::warnings $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(aip PUBLIC ${AIP_SANITIZER_FLAGS})

@@ -15,15 +15,24 @@
 
 namespace aip::codegen {
 
-/// Everything a backend reads: the problem, its agent-independent plan and the plan translated
-/// for one agent (accepted), with the sources that positions point into.
+/// What a backend is asked to write: the agent-independent plan alone (`aipc plan --format`),
+/// a translation alone, accepted or rejected (`aipc translate --format`), or the agent's program
+/// from an accepted translation (`aipc compile --target`).
+enum class Document : std::uint8_t { plan, translation, program };
+
+[[nodiscard]] std::string_view to_string(Document d);
+
+/// Everything a backend reads: the problem and its world (objects, initial state), its
+/// agent-independent plan, the plan translated for one agent (null for Document::plan), the
+/// planner's view of the model (`domain.model`) that the plans' terms name, and the sources that
+/// positions point into.
 struct Input {
-  const model::Model& model;
+  Document document = Document::program;
   const model::Problem& problem;
   const planner::Domain& domain;
   const planner::World& world;
   const planner::PlanResult& planned;
-  const translate::AgentPlan& translation;
+  const translate::AgentPlan* translation = nullptr;
   const diag::SourceManager& sources;
 };
 
@@ -86,6 +95,15 @@ struct Plugin {
   std::string extension; ///< of the main output file: `.v2`, `.txt`
   std::vector<OptionSpec> options;
   std::function<std::unique_ptr<Backend>()> make;
+  /// The documents it writes besides Document::program (json and dot: the plan and the
+  /// translation too, for `aipc plan|translate --format`).
+  std::vector<Document> documents{Document::program};
+  /// How an argument of an agent's `emit KEY …` instruction is written for this backend
+  /// (VAL II: an object's location name, millimetres, degrees); unset: as the model writes it.
+  /// Other backends quoting the agent's instructions for this one use it.
+  std::function<std::string(const model::Value&)> format_argument;
+
+  [[nodiscard]] bool writes(Document d) const;
 };
 
 class Registry {

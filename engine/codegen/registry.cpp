@@ -20,6 +20,17 @@ std::string_view to_string(OptionSpec::Type t) {
   return "?";
 }
 
+std::string_view to_string(Document d) {
+  switch (d) {
+    case Document::plan: return "plan";
+    case Document::translation: return "translation";
+    case Document::program: return "program";
+  }
+  return "?";
+}
+
+bool Plugin::writes(Document d) const { return std::find(documents.begin(), documents.end(), d) != documents.end(); }
+
 namespace {
 const std::string empty_value;
 

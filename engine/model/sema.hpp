@@ -20,6 +20,11 @@ struct SemaOptions {
   std::size_t max_ancestors = 1'000;
   std::size_t max_input_bytes = 64U << 20U;
   temporal::SearchLimits temporal_limits{1'000'000, {}};
+  /// Files analysed after the given ones (and their imports) only when those do not declare
+  /// what is wanted: an instance named `fallback_unless`, or, with that name empty, any agent.
+  /// The shipped agent models are found this way when a procedure's own files lack the agent.
+  std::vector<std::string> fallback_files;
+  std::string fallback_unless;
 };
 
 /// Reads `files` and everything they import, parses and analyses them. Errors go to `diags`;

@@ -94,14 +94,16 @@ std::optional<std::string> write_file_atomically(const std::string& path, std::s
   return std::nullopt;
 }
 
-std::string data_root(const std::string& build_tree_root) {
+std::string data_root() {
   std::error_code ec;
   std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     std::filesystem::path share = exe.parent_path().parent_path() / "share" / "aip";
     if (std::filesystem::is_directory(share / "stdlib", ec)) return share.string();
   }
-  return build_tree_root;
+  // Both are set by the build (engine/CMakeLists.txt).
+  if (std::filesystem::is_directory(std::filesystem::path(AIP_INSTALL_DATA_DIR) / "stdlib", ec)) return AIP_INSTALL_DATA_DIR;
+  return AIP_SOURCE_DATA_DIR;
 }
 
 }  // namespace aip::support

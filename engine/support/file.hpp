@@ -21,7 +21,8 @@ std::optional<diag::FileId> load_file(diag::SourceManager& sources, diag::Diagno
 std::optional<std::string> write_file_atomically(const std::string& path, std::string_view contents);
 
 /// The folder holding aip's .aip libraries (`stdlib/`, `agents/`): `../share/aip` beside the
-/// running executable when that exists (an installed aip), else `build_tree_root`.
-std::string data_root(const std::string& build_tree_root);
+/// running executable when that exists (an installed program); else the folder the library was
+/// configured to be installed to, when it holds them; else the source tree it was built from.
+[[nodiscard]] std::string data_root();
 
 }  // namespace aip::support

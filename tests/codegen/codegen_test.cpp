@@ -39,7 +39,7 @@ TEST(Registry, ChecksOptionsAgainstTheirTypes) {
   EXPECT_NE(error.find("yes or no"), std::string::npos) << error;
   EXPECT_FALSE(Registry::check_options(english, {{"colour", "red"}}, v, error));
   EXPECT_NE(error.find("no option 'colour'"), std::string::npos) << error;
-  Plugin numeric{"n", "n", "n", ".n", {{"speed", OptionSpec::Type::number, "10", {}, "mm/s"}}, nullptr};
+  Plugin numeric{"n", "n", "n", ".n", {{"speed", OptionSpec::Type::number, "10", {}, "mm/s"}}, nullptr, {Document::program}, {}};
   EXPECT_TRUE(Registry::check_options(numeric, {{"speed", "2.5"}}, v, error));
   EXPECT_DOUBLE_EQ(v.number("speed"), 2.5);
   EXPECT_FALSE(Registry::check_options(numeric, {{"speed", "fast"}}, v, error));

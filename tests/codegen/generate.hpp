@@ -21,7 +21,7 @@ inline Output generate_output(const translate::testing::Translated& t, const std
   EXPECT_TRUE(Registry::check_options(*p, options, v, error)) << error;
   const model::Problem* problem = t.world.problem;
   diag::DiagnosticEngine diags;
-  const Input in{t.loaded->model, *problem, *t.domain, t.world, t.planned, t.result, t.loaded->sources};
+  const Input in{Document::program, *problem, *t.domain, t.world, t.planned, &t.result, t.loaded->sources};
   Output out = p->make()->generate(in, v, diags);
   if (!errors) {
     EXPECT_FALSE(diags.has_errors());

@@ -2,7 +2,6 @@
 #include "compile_commands.hpp"
 
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include <fmt/format.h>
@@ -10,7 +9,6 @@
 #include "aip/codegen/codegen.hpp"
 #include "aip/codegen/english/english.hpp"
 #include "aip/support/file.hpp"
-#include "aip/support/suggest.hpp"
 #include "speak.hpp"
 #include "translate_commands.hpp"
 
@@ -25,42 +23,6 @@ struct CompileArgs {
   std::string speak;                 ///< english: the WAV file to speak the procedure into
 };
 
-const codegen::Plugin* find_target(Driver& d, const std::string& key) {
-  const codegen::Registry& r = codegen::registry();
-  if (const codegen::Plugin* p = r.find(key)) return p;
-  std::vector<std::string> keys;
-  for (const codegen::Plugin& p : r.plugins()) keys.push_back(p.key);
-  if (auto s = support::closest(key, keys)) {
-    d.diags.report(diag::DiagId::compile_unknown_target_suggest, {}, key, *s);
-  } else {
-    std::string list;
-    for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
-    d.diags.report(diag::DiagId::compile_unknown_target, {}, key, list);
-  }
-  return nullptr;
-}
-
-// The -O NAME=VALUE pairs checked against the target's options; nullopt and a diagnostic if any
-// is malformed, unknown or of the wrong type.
-std::optional<codegen::OptionValues> target_options(Driver& d, const codegen::Plugin& p, const std::vector<std::string>& given) {
-  std::map<std::string, std::string> pairs;
-  for (const std::string& g : given) {
-    const auto eq = g.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      d.diags.report(diag::DiagId::compile_bad_option_syntax, {}, g);
-      return std::nullopt;
-    }
-    pairs[g.substr(0, eq)] = g.substr(eq + 1);
-  }
-  codegen::OptionValues out;
-  std::string error;
-  if (!codegen::Registry::check_options(p, pairs, out, error)) {
-    d.diags.report(diag::DiagId::compile_bad_option, {}, error);
-    return std::nullopt;
-  }
-  return out;
-}
-
 // Where an artifact goes: beside OUT, OUT's extension (the target's) replaced by the artifact's
 // suffix: `-o pcb.html` puts the command stream in `pcb.commands.json`.
 std::string artifact_path(const std::string& output, const codegen::Plugin& p, const codegen::Artifact& a) {
@@ -72,42 +34,42 @@ std::string artifact_path(const std::string& output, const codegen::Plugin& p, c
 }
 
 int compile(Driver& d, const CompileArgs& args) {
+  pipeline::Compilation c(d.pipeline_options());
   // The target and its options first: a typo there should not wait for the planner.
-  const codegen::Plugin* target = find_target(d, args.target);
-  std::optional<codegen::OptionValues> options = target ? target_options(d, *target, args.options) : std::nullopt;
+  const codegen::Plugin* target = c.target(args.target);
+  std::optional<codegen::OptionValues> options = target ? c.target_options(*target, args.options) : std::nullopt;
   if (target && !args.speak.empty() && target->key != "english") {
     d.diags.report(diag::DiagId::speak_needs_english, {}, target->key);
     target = nullptr;
   }
   if (!target || !options) {
-    d.flush_diagnostics();
+    d.flush_diagnostics(c);
     return static_cast<int>(Exit::usage);
   }
-  Planned pl;
-  translate::AgentPlan r;
-  if (int code = translate_problem(d, args.translation, pl, r); code >= 0) {
-    d.flush_diagnostics();
+  const pipeline::Translation* t = nullptr;
+  if (int code = translate_problem(d, c, args.translation, t); code >= 0) {
+    d.flush_diagnostics(c);
     return code;
   }
-  const codegen::Input in{*pl.model, *pl.problem, *pl.domain, pl.world, pl.result, r, d.sources};
-  const codegen::Output out = target->make()->generate(in, *options, d.diags);
-  if (d.diags.has_errors()) {
-    d.flush_diagnostics();
+  const std::optional<codegen::Output> generated = c.generate(*t, *target, *options);
+  if (!generated) {
+    d.flush_diagnostics(c);
     return static_cast<int>(Exit::data_error);
   }
+  const codegen::Output& out = *generated;
   // Side files go beside -o OUT; without -o there is nowhere to put them.
   if (!out.artifacts.empty() && (d.options.output.empty() || d.options.output == "-")) {
     for (const codegen::Artifact& a : out.artifacts) {
       d.diags.report(diag::DiagId::cannot_write, {}, "OUT" + a.suffix, fmt::format("{} needs -o OUT", a.what));
     }
-    d.flush_diagnostics();
+    d.flush_diagnostics(c);
     return static_cast<int>(Exit::usage);
   }
   for (const codegen::Artifact& a : out.artifacts) {
     const std::string path = artifact_path(d.options.output, *target, a);
     if (auto err = support::write_file_atomically(path, a.content)) {
       d.diags.report(diag::DiagId::cannot_write, {}, path, *err);
-      d.flush_diagnostics();
+      d.flush_diagnostics(c);
       return static_cast<int>(Exit::cannot_create);
     }
   }
@@ -115,12 +77,12 @@ int compile(Driver& d, const CompileArgs& args) {
     if (auto err = speak_to_wav(codegen::speakable(out.text), args.speak)) {
       if (err->missing) d.diags.report(diag::DiagId::speak_no_espeak, {});
       else d.diags.report(diag::DiagId::speak_failed, {}, args.speak, err->message);
-      d.flush_diagnostics();
+      d.flush_diagnostics(c);
       return static_cast<int>(err->missing ? Exit::unavailable : Exit::cannot_create);
     }
   }
   const bool written = d.emit(out.text);
-  d.flush_diagnostics();
+  d.flush_diagnostics(c);
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
 

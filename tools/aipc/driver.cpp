@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "aip/codegen/trace.hpp"
 #include "aip/support/file.hpp"
 
 namespace aip::cli {
@@ -18,19 +17,26 @@ std::optional<diag::FileId> Driver::load(const std::string& path) {
   return id;
 }
 
-void Driver::flush_diagnostics() {
-  diags.sort_by_location();
+void Driver::flush_diagnostics() { print(sources, diags); }
+
+void Driver::flush_diagnostics(pipeline::Compilation& c) {
+  print(c.sources(), c.diagnostics());
+  print(sources, diags);
+}
+
+void Driver::print(const diag::SourceManager& from, diag::DiagnosticEngine& engine) {
+  engine.sort_by_location();
   if (options.diagnostics == "json") {
-    if (!diags.diagnostics().empty()) std::cerr << diag::render_json(sources, diags.diagnostics());
+    if (!engine.diagnostics().empty()) std::cerr << diag::render_json(from, engine.diagnostics());
   } else {
     diag::TextStyle style;
     style.program = "aipc";
     style.color = options.color == "always" || (options.color == "auto" && ::isatty(STDERR_FILENO));
-    diag::render_text(std::cerr, sources, diags.diagnostics(), style);
+    diag::render_text(std::cerr, from, engine.diagnostics(), style);
   }
   std::cerr.flush();
-  printed_errors_ += diags.error_count();
-  diags.clear();
+  printed_errors_ += engine.error_count();
+  engine.clear();
 }
 
 temporal::SearchLimits Driver::search_limits() const {
@@ -43,7 +49,7 @@ temporal::SearchLimits Driver::search_limits() const {
 model::SemaOptions Driver::sema_options() const {
   model::SemaOptions o;
   o.include_dirs = options.include_dirs;
-  o.installed_root = installed_root();
+  o.installed_root = support::data_root();
   o.verbose = options.verbose;
   o.max_files = options.max_files;
   o.max_ancestors = options.max_ancestors;
@@ -52,9 +58,14 @@ model::SemaOptions Driver::sema_options() const {
   return o;
 }
 
-std::string Driver::position(const diag::SourceRange& where) const { return codegen::position(sources, where); }
-
-std::string installed_root() { return support::data_root(AIP_SOURCE_DIR); }
+pipeline::Options Driver::pipeline_options() const {
+  pipeline::Options o;
+  o.sema = sema_options();
+  o.data_root = o.sema.installed_root;
+  if (options.max_search_nodes != 0) o.planner.max_nodes = options.max_search_nodes;
+  o.planner.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+  return o;
+}
 
 bool Driver::emit(const std::string& text) {
   if (options.output.empty() || options.output == "-") {

@@ -10,6 +10,7 @@
 #include "aip/diag/diagnostic.hpp"
 #include "aip/diag/render.hpp"
 #include "aip/model/sema.hpp"
+#include "aip/pipeline/compilation.hpp"
 #include "aip/temporal/search.hpp"
 
 namespace aip::cli {
@@ -41,10 +42,6 @@ struct Options {
   bool verbose = false;
 };
 
-/// The folder holding the standard library (`stdlib/`): `../share/aip` beside an installed
-/// binary, else the source tree the binary was built from.
-[[nodiscard]] std::string installed_root();
-
 class Driver {
  public:
   Options options;
@@ -55,20 +52,24 @@ class Driver {
   std::optional<diag::FileId> load(const std::string& path);
   /// Prints (and clears) the diagnostics collected so far, sorted by position, on standard error.
   void flush_diagnostics();
+  /// The same for a compilation's diagnostics, then the driver's own.
+  void flush_diagnostics(pipeline::Compilation& c);
   /// True if an error was reported, printed or not.
   [[nodiscard]] bool had_errors() const { return printed_errors_ + diags.error_count() > 0; }
   [[nodiscard]] temporal::SearchLimits search_limits() const;
   /// Options of semantic analysis: -I, the installed stdlib, --verbose, limits.
   [[nodiscard]] model::SemaOptions sema_options() const;
+  /// Options of a compilation: those of analysis, and the planner's limits.
+  [[nodiscard]] pipeline::Options pipeline_options() const;
   /// Writes a command's output to -o FILE (atomically) or standard output. False on failure
   /// (reported as a diagnostic).
   bool emit(const std::string& text);
-  /// `file:line:col` of where a range starts; empty for a range of no file.
-  [[nodiscard]] std::string position(const diag::SourceRange& where) const;
   /// The exit code for a run whose inputs loaded: data_error if any error was reported.
   [[nodiscard]] bool failed_to_load() const { return load_failed_; }
 
  private:
+  void print(const diag::SourceManager& from, diag::DiagnosticEngine& engine);
+
   bool load_failed_ = false;
   std::size_t printed_errors_ = 0;
 };

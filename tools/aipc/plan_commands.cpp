@@ -10,12 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "aip/model/sema.hpp"
-#include "aip/planner/planner.hpp"
-#include "aip/support/suggest.hpp"
-#include "aip/codegen/dot/dot.hpp"
-#include "aip/codegen/json/json.hpp"
 #include "aip/codegen/trace.hpp"
+#include "aip/planner/planner.hpp"
 
 namespace aip::cli {
 
@@ -28,7 +24,8 @@ struct PlanArgs {
   bool explain = false;
 };
 
-// The hierarchy, each step under its parent, then the relations between siblings.
+}  // namespace
+
 std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem) {
   const planner::Plan& p = r.plan;
   std::string out;
@@ -73,6 +70,8 @@ std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, co
   }
   return out;
 }
+
+namespace {
 
 // Why each step is there: the conditions it gives and, step by step, the reasons up to the goal;
 // then how each threat was resolved (the paper's "explaining planner rationale").
@@ -166,76 +165,57 @@ std::string explain_text(const planner::Domain& d, const planner::PlanResult& r,
 
 }  // namespace
 
-int plan_problem(Driver& d, const std::vector<std::string>& files, const std::string& problem_name, Planned& out) {
-  out.model = std::make_unique<model::Model>(model::analyse(files, d.sources, d.diags, d.sema_options()));
-  model::Model& m = *out.model;
-  if (d.failed_to_load() || d.diags.has_errors()) {
-    d.flush_diagnostics();
-    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
+int plan_problem(Driver& d, pipeline::Compilation& c, const std::vector<std::string>& files, const pipeline::AgentNeed& need,
+                 const std::string& problem_name, const pipeline::Planned*& out) {
+  if (!c.load(files, need)) {
+    d.flush_diagnostics(c);
+    return static_cast<int>(Exit::data_error);
   }
-  const model::Problem* problem = nullptr;
-  if (!problem_name.empty()) {
-    problem = m.problem(problem_name);
-    if (!problem) {
-      std::vector<std::string> names;
-      for (const model::Problem& p : m.problems) names.push_back(p.name);
-      if (auto s = support::closest(problem_name, names)) d.diags.report(diag::DiagId::plan_unknown_problem_suggest, {}, problem_name, *s);
-      else d.diags.report(diag::DiagId::plan_unknown_problem, {}, problem_name);
-    }
-  } else if (m.problems.size() == 1) {
-    problem = &m.problems.front();
-  } else if (m.problems.empty()) {
-    d.diags.report(diag::DiagId::plan_no_problem, {});
-  } else {
-    std::string names;
-    for (const model::Problem& p : m.problems) names += (names.empty() ? "" : ", ") + p.name;
-    d.diags.report(diag::DiagId::plan_which_problem, {}, m.problems.size(), names);
-  }
+  const model::Problem* problem = c.problem(problem_name);
   if (!problem) {
-    d.flush_diagnostics();
+    d.flush_diagnostics(c);
     return static_cast<int>(Exit::usage);
   }
-  out.problem = problem;
-  out.domain = std::make_unique<planner::Domain>(m);
-  planner::Domain& domain = *out.domain;
-  out.world = planner::make_world(domain, *problem);
-  planner::PlannerLimits limits;
-  limits.max_nodes = d.options.max_search_nodes != 0 ? d.options.max_search_nodes : 20'000;
-  limits.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(d.options.timeout_seconds * 1000));
-  out.result = planner::make_plan(domain, out.world, limits);
-  const planner::PlanResult& r = out.result;
-  if (r.status != planner::PlanResult::Status::found) {
-    if (r.status == planner::PlanResult::Status::limit) {
-      auto b = d.diags.report(diag::DiagId::plan_limit, problem->where, problem->name, r.limit, r.open);
-      if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, {}, r.failure);
-    } else {
-      d.diags.report(diag::DiagId::plan_none, problem->where, problem->name, r.failure);
-    }
-    d.flush_diagnostics();
-    if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(domain, r, *problem)).c_str(), stderr);
-    return static_cast<int>(r.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
+  const pipeline::Planned& planned = c.plan(*problem);
+  if (!planned.found()) {
+    d.flush_diagnostics(c);
+    if (d.options.verbose) std::fputs(("the nearest partial " + plan_text(c.domain(), planned.result, *problem)).c_str(), stderr);
+    return static_cast<int>(planned.result.status == planner::PlanResult::Status::limit ? Exit::undecided : Exit::negative);
   }
+  out = &planned;
   return -1;
 }
 
 namespace {
 
 int plan(Driver& d, const PlanArgs& args) {
-  Planned planned;
-  if (int code = plan_problem(d, args.files, args.problem, planned); code >= 0) return code;
-  const planner::Domain& domain = *planned.domain;
-  const planner::PlanResult& r = planned.result;
-  const model::Problem* problem = planned.problem;
-  std::string out = args.explain            ? explain_text(domain, r, *problem)
-                    : args.format == "json" ? codegen::plan_json(domain, r, *problem, d.sources)
-                    : args.format == "dot"  ? codegen::plan_dot(domain, r, *problem)
-                                            : plan_text(domain, r, *problem);
+  pipeline::Compilation c(d.pipeline_options());
+  const pipeline::Planned* planned = nullptr;
+  if (int code = plan_problem(d, c, args.files, {}, args.problem, planned); code >= 0) return code;
+  const planner::Domain& domain = c.domain();
+  const planner::PlanResult& r = planned->result;
+  const model::Problem* problem = planned->problem;
+  std::string out;
+  if (args.explain) {
+    out = explain_text(domain, r, *problem);
+  } else if (args.format == "text") {
+    out = plan_text(domain, r, *problem);
+  } else {
+    // json and dot are the backends' plan documents.
+    const codegen::Plugin* target = c.target(args.format);
+    std::optional<codegen::Output> doc = target ? c.generate(*planned, *target, codegen::OptionValues{}) : std::nullopt;
+    if (!doc) {
+      d.flush_diagnostics(c);
+      return static_cast<int>(Exit::software);
+    }
+    out = std::move(doc->text);
+  }
   if (d.options.verbose) {
     out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
                        r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders);
   }
   bool written = d.emit(out);
-  d.flush_diagnostics();
+  d.flush_diagnostics(c);
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
 

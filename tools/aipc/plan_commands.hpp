@@ -7,23 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "aip/pipeline/compilation.hpp"
 #include "aip/planner/planner.hpp"
 #include "driver.hpp"
 
 namespace aip::cli {
 
-/// A problem of some files, planned.
-struct Planned {
-  std::unique_ptr<model::Model> model;
-  std::unique_ptr<planner::Domain> domain;
-  planner::World world;
-  planner::PlanResult result;
-  const model::Problem* problem = nullptr;
-};
+/// Loads `files` into `c` (with the shipped agents `need` calls for), chooses the problem
+/// (`problem`, or the only one) and plans it. Returns -1 with `out` set when a plan was found;
+/// otherwise the exit code, the reasons reported and printed.
+int plan_problem(Driver& d, pipeline::Compilation& c, const std::vector<std::string>& files, const pipeline::AgentNeed& need,
+                 const std::string& problem, const pipeline::Planned*& out);
 
-/// Analyses `files`, chooses the problem (`problem`, or the only one) and plans it. Returns -1
-/// when a plan was found; otherwise the exit code, the reasons reported and printed.
-int plan_problem(Driver& d, const std::vector<std::string>& files, const std::string& problem, Planned& out);
+/// The plan as the CLI prints it: the hierarchy, each step under its parent, then the relations
+/// between siblings.
+[[nodiscard]] std::string plan_text(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem);
 
 /// Adds `plan FILE… [--problem NAME]` to the app.
 void add_plan_commands(CLI::App& app, Driver& driver, int& exit_code);

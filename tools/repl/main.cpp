@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   options.max_input_bytes = flags.max_input_bytes;
   options.max_network_nodes = flags.max_network_nodes;
   options.include_dirs = include_dirs;
-  options.data_root = aip::support::data_root(AIP_SOURCE_DIR);
+  options.data_root = aip::support::data_root();
   options.style.positions = !interactive;
   options.style.color = interactive && isatty(STDERR_FILENO) != 0 && std::getenv("NO_COLOR") == nullptr;
   aip::repl::Session session(options, std::cout, std::cerr);

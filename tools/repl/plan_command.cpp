@@ -1,6 +1,5 @@
 // `plan [FILE.aip] PROBLEM`: plans a problem and loads the plan's network, its steps as nodes.
-#include "aip/model/sema.hpp"
-#include "aip/planner/planner.hpp"
+#include "aip/pipeline/compilation.hpp"
 #include "commands.hpp"
 
 namespace aip::repl {
@@ -19,24 +18,25 @@ void run_plan(Session& s, const Invocation& inv) {
     return;
   }
   const std::string path = named_file ? inv.args[0].text : s.last_aip;
-  diag::DiagnosticEngine diags;
-  model::Model m = model::analyse({path}, s.sources().files(), diags, s.sema_options());
-  s.report().report(diags.diagnostics());
-  if (diags.has_errors()) {
+  pipeline::Options options;
+  options.sema = s.sema_options();
+  options.data_root = s.options.data_root;
+  options.planner = planner::PlannerLimits{};
+  options.planner.timeout = s.options.limits.timeout;
+  pipeline::Compilation c(options, s.sources().files());
+  const bool loaded = c.load({path});
+  s.report().report(c.diagnostics().diagnostics());
+  if (!loaded) {
     s.report().note(inv.line, "nothing was planned: '" + path + "' has errors");
     return;
   }
   s.last_aip = path;
-  const model::Problem* problem = m.problem(name.text);
+  const model::Problem* problem = c.model().problem(name.text);
   if (!problem) {
     s.report().error(name.range, "'" + path + "' has no problem named '" + name.text + "'");
     return;
   }
-  planner::Domain domain(m);
-  planner::World world = planner::make_world(domain, *problem);
-  planner::PlannerLimits limits;
-  limits.timeout = s.options.limits.timeout;
-  planner::PlanResult r = planner::make_plan(domain, world, limits);
+  const planner::PlanResult& r = c.plan(*problem).result;
   if (r.status != planner::PlanResult::Status::found) {
     s.report().error(name.range, "no plan for '" + name.text + "': " + (r.limit.empty() ? r.failure : r.limit));
     return;

@@ -92,10 +92,13 @@ namespace {
 class DotBackend final : public Backend {
  public:
   Output generate(const Input& in, const OptionValues& options, diag::DiagnosticEngine& /*diags*/) const override {
-    const std::string& graph = options.text("graph");
+    // The plan alone is its network; a translation alone its schedule.
+    const std::string& graph = in.document == Document::plan          ? "network"
+                               : in.document == Document::translation ? "schedule"
+                                                                      : options.text("graph");
     std::string out;
     if (graph != "schedule") out += plan_dot(in.domain, in.planned, in.problem);
-    if (graph != "network") out += schedule_dot(in.domain, in.problem, in.translation);
+    if (graph != "network") out += schedule_dot(in.domain, in.problem, *in.translation);
     return {out, {}};
   }
 };
@@ -107,7 +110,9 @@ void register_dot(Registry& r) {
          "the hierarchical temporal network (a cluster per task, edges labelled with relations) and the agent's schedule",
          ".dot",
          {{"graph", OptionSpec::Type::choice, "both", {"both", "network", "schedule"}, "which graphs to write"}},
-         [] { return std::make_unique<DotBackend>(); }});
+         [] { return std::make_unique<DotBackend>(); },
+         {Document::program, Document::plan, Document::translation},
+         {}});
 }
 
 }  // namespace aip::codegen

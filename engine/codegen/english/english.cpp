@@ -64,7 +64,7 @@ struct Unit {
 
 class English {
  public:
-  English(const Input& in, const OptionValues& o) : in_(in), d_(in.domain), p_(in.translation.plan), agent_(*in.translation.agent) {
+  English(const Input& in, const OptionValues& o) : in_(in), d_(in.domain), p_(in.translation->plan), agent_(*in.translation->agent) {
     const std::string& level = o.text("level");
     if (level == "auto") {
       auto it = agent_.values.find("skill-level");
@@ -111,8 +111,8 @@ class English {
   void build_units() {
     const Hierarchy h(p_);
     std::map<int, std::size_t> unit_of;
-    for (std::size_t stage = 0; stage < in_.translation.stages.size(); ++stage) {
-      for (int s : in_.translation.stages[stage]) {
+    for (std::size_t stage = 0; stage < in_.translation->stages.size(); ++stage) {
+      for (int s : in_.translation->stages[stage]) {
         int owner = s;
         const int parent = step(s).parent;
         if (expert_ && parent >= 0) {
@@ -120,7 +120,7 @@ class English {
           if (std::all_of(kids.begin(), kids.end(), [&](int k) { return step(k).primitive != nullptr; })) owner = parent;
         }
         auto [it, fresh] = unit_of.try_emplace(owner, units_.size());
-        if (fresh) units_.push_back({owner, {}, stage, stage, in_.translation.arm[static_cast<std::size_t>(s)]});
+        if (fresh) units_.push_back({owner, {}, stage, stage, in_.translation->arm[static_cast<std::size_t>(s)]});
         Unit& u = units_[it->second];
         u.primitives.push_back(s);
         u.last = stage;
@@ -180,7 +180,7 @@ class English {
   // with its force limit.
   std::string cautions(const Unit& u, std::set<std::string>& cautioned) const {
     std::string out;
-    const model::Characteristic* fragile = in_.model.characteristic("fragile-object");
+    const model::Characteristic* fragile = in_.domain.model.characteristic("fragile-object");
     if (!fragile) return out;
     for (int s : u.primitives) {
       for (const model::Instance* o : objects(s)) {
@@ -348,7 +348,9 @@ void register_english(Registry& r) {
          {{"level", OptionSpec::Type::choice, "auto", {"auto", "novice", "expert"},
            "detail: every action (novice) or each task as one step (expert); auto reads the agent's skill-level"},
           {"trace", OptionSpec::Type::flag, "no", {}, "end each step with its plan step and .aip line"}},
-         [] { return std::make_unique<EnglishBackend>(); }});
+         [] { return std::make_unique<EnglishBackend>(); },
+         {Document::program},
+         spoken_value});
 }
 
 }  // namespace aip::codegen

@@ -147,11 +147,13 @@ nlohmann::ordered_json translation_object(const planner::Domain& d, const model:
 class JsonBackend final : public Backend {
  public:
   Output generate(const Input& in, const OptionValues& /*options*/, diag::DiagnosticEngine& /*diags*/) const override {
+    if (in.document == Document::plan) return {plan_json(in.domain, in.planned, in.problem, in.sources), {}};
+    if (in.document == Document::translation) return {translation_json(in.domain, in.problem, *in.translation, in.sources), {}};
     nlohmann::ordered_json j;
     j["problem"] = in.problem.name;
-    j["agent"] = in.translation.agent->name;
+    j["agent"] = in.translation->agent->name;
     j["plan"] = plan_object(in.domain, in.planned, in.problem, in.sources);
-    j["translation"] = translation_object(in.domain, in.problem, in.translation, in.sources);
+    j["translation"] = translation_object(in.domain, in.problem, *in.translation, in.sources);
     return {j.dump(2) + "\n", {}};
   }
 };
@@ -171,7 +173,9 @@ std::string translation_json(const planner::Domain& d, const model::Problem& pro
 void register_json(Registry& r) {
   r.add({"json", "JSON document",
          "the agent-independent plan and the agent-dependent one: steps, links, relations, bindings, stages, traces",
-         ".json", {}, [] { return std::make_unique<JsonBackend>(); }});
+         ".json", {}, [] { return std::make_unique<JsonBackend>(); },
+         {Document::program, Document::plan, Document::translation},
+         {}});
 }
 
 }  // namespace aip::codegen

@@ -8,10 +8,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "aip/codegen/english/english.hpp"
 #include "aip/codegen/register.hpp"
 #include "aip/codegen/trace.hpp"
-#include "aip/codegen/val2/val2.hpp"
 
 namespace aip::codegen {
 
@@ -59,7 +57,7 @@ Json position_json(const std::vector<model::Quantity>& p) {
 class Stream {
  public:
   Stream(const Input& in, const OptionValues& o, diag::DiagnosticEngine& diags)
-      : in_(in), d_(in.domain), p_(in.translation.plan), r_(in.translation), agent_(*in.translation.agent), diags_(diags),
+      : in_(in), d_(in.domain), p_(in.translation->plan), r_(*in.translation), agent_(*in.translation->agent), diags_(diags),
         instructions_(o.text("instructions")) {}
 
   Json run() {
@@ -233,12 +231,12 @@ class Stream {
       const model::Emit* e = st.primitive ? find_emit(agent_, target, st.primitive) : nullptr;
       if (!e) continue;
       // The arguments as that backend writes them (VAL II: each object's own location name).
+      const Plugin* backend = registry().find(target);
       std::vector<std::string> args;
       for (const planner::Term& t : st.args) {
         const model::Value* v = argument_value(d_, p_, t);
         if (!v) args.push_back(planner::to_string(d_, p_, t));
-        else if (target == "val2") args.push_back(val2_value(*v));
-        else if (target == "english") args.push_back(spoken_value(*v));
+        else if (backend && backend->format_argument) args.push_back(backend->format_argument(*v));
         else args.push_back(model::to_string(*v));
       }
       return {target, fill(*e, args)};
@@ -295,7 +293,7 @@ class SimBackend final : public Backend {
   Output generate(const Input& in, const OptionValues& options, diag::DiagnosticEngine& diags) const override {
     const Json stream = Stream(in, options, diags).run();
     if (options.text("output") == "commands") return {stream.dump(2) + "\n", {}};
-    const std::string title = fmt::format("{} for {}", in.problem.name, in.translation.agent->name);
+    const std::string title = fmt::format("{} for {}", in.problem.name, in.translation->agent->name);
     std::string page = replaced(page_template, "@@TITLE@@", html_escaped(title));
     page = replaced(std::move(page), "@@COMMANDS@@", script_safe(stream.dump()));
     return {std::move(page), {{".commands.json", stream.dump(2) + "\n", "the simulator's command stream"}}};
@@ -314,7 +312,9 @@ void register_sim(Registry& r) {
            "english it has), or the call"},
           {"output", OptionSpec::Type::choice, "page", {"page", "commands"},
            "page: the HTML page, the command stream beside it (needs -o); commands: the command stream alone"}},
-         [] { return std::make_unique<SimBackend>(); }});
+         [] { return std::make_unique<SimBackend>(); },
+         {Document::program},
+         {}});
 }
 
 }  // namespace aip::codegen

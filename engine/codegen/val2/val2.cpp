@@ -44,7 +44,7 @@ bool is_motion(const std::string& line) {
 class Val2 {
  public:
   Val2(const Input& in, const OptionValues& o, diag::DiagnosticEngine& diags)
-      : in_(in), d_(in.domain), p_(in.translation.plan), agent_(*in.translation.agent), diags_(diags),
+      : in_(in), d_(in.domain), p_(in.translation->plan), agent_(*in.translation->agent), diags_(diags),
         speed_(o.text("speed")), slow_(o.text("slow")) {}
 
   std::string run() {
@@ -53,10 +53,10 @@ class Val2 {
         where_[o] = place(o, it->second);
       }
     }
-    const model::Characteristic* fragile = in_.model.characteristic("fragile-object");
+    const model::Characteristic* fragile = in_.domain.model.characteristic("fragile-object");
     std::string body;
     std::size_t number_of_step = 0;
-    for (const auto& stage : in_.translation.stages) {
+    for (const auto& stage : in_.translation->stages) {
       for (int s : stage) {
         const planner::PlanStep& st = p_.steps[static_cast<std::size_t>(s)];
         ++number_of_step;
@@ -194,7 +194,9 @@ void register_val2(Registry& r) {
          ".v2",
          {{"speed", OptionSpec::Type::number, "50", {}, "monitor speed of the program, percent"},
           {"slow", OptionSpec::Type::number, "20", {}, "speed of each motion that handles a fragile object, percent"}},
-         [] { return std::make_unique<Val2Backend>(); }});
+         [] { return std::make_unique<Val2Backend>(); },
+         {Document::program},
+         val2_value});
 }
 
 }  // namespace aip::codegen

@@ -1,0 +1,62 @@
+// The diagnostics of a failed plan or a rejected translation.
+#include "aip/pipeline/report.hpp"
+
+#include <fmt/format.h>
+
+#include "aip/codegen/trace.hpp"
+
+namespace aip::pipeline {
+
+namespace {
+
+// Where an instance's property gets its value: the instance's own line, or the default's.
+diag::SourceRange value_where(const model::Instance& i, const std::string& property) {
+  if (auto it = i.value_where.find(property); it != i.value_where.end()) return it->second;
+  if (const model::Property* p = i.find_property(property)) return p->where;
+  return i.where;
+}
+
+void note_value(diag::DiagnosticEngine::Builder& b, const model::Instance& i, const std::string& property) {
+  auto v = i.values.find(property);
+  b.note(diag::DiagId::note_value_here, value_where(i, property), i.name, property,
+         v == i.values.end() ? "unknown" : model::to_string(v->second));
+}
+
+}  // namespace
+
+void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned) {
+  const planner::PlanResult& r = planned.result;
+  const model::Problem& problem = *planned.problem;
+  if (r.status == planner::PlanResult::Status::limit) {
+    auto b = diags.report(diag::DiagId::plan_limit, problem.where, problem.name, r.limit, r.open);
+    if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, {}, r.failure);
+  } else if (r.status == planner::PlanResult::Status::no_plan) {
+    diags.report(diag::DiagId::plan_none, problem.where, problem.name, r.failure);
+  }
+}
+
+void report_rejection(diag::DiagnosticEngine& diags, const planner::Domain& domain, const Translation& translation) {
+  const translate::AgentPlan& r = translation.plan;
+  const model::Problem& problem = *translation.planned->problem;
+  const planner::Plan& p = r.plan;
+  for (const translate::Rejection& x : r.rejections) {
+    if (x.kind == translate::Rejection::Kind::limit) {
+      // An accepted closure that stopped early has a valid schedule: the list is what is short.
+      diags.report(r.accepted ? diag::DiagId::translate_incomplete : diag::DiagId::translate_limit, problem.where, problem.name,
+                   r.agent->name, x.message);
+      continue;
+    }
+    const diag::SourceRange at = x.step >= 0 ? codegen::origin(p, x.step) : problem.where;
+    auto b = diags.report(diag::DiagId::translate_rejected, at, x.message);
+    if (x.object && !x.object_property.empty()) note_value(b, *x.object, x.object_property);
+    if (!x.agent_property.empty()) note_value(b, *r.agent, x.agent_property);
+    if (x.condition) b.note(diag::DiagId::note_agent_condition, x.condition->where);
+    if (x.other >= 0) {
+      const planner::PlanStep& other = p.steps[static_cast<std::size_t>(x.other)];
+      b.note(diag::DiagId::note_other_step, codegen::origin(p, x.other),
+             fmt::format("{} {}", other.name, planner::call_text(domain, p, other)));
+    }
+  }
+}
+
+}  // namespace aip::pipeline
