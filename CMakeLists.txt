@@ -45,9 +45,11 @@ install(TARGETS aip aip_warnings EXPORT aipTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT aipTargets NAMESPACE aip:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aip)
+set(AIP_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/aip)
 configure_package_config_file(cmake/aipConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/aipConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aip)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/aip
+  PATH_VARS AIP_INSTALL_DATA_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aipConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aipConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/aipConfigVersion.cmake

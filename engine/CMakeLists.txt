@@ -13,6 +13,10 @@ if(NOT EXISTS ${AIP_INCLUDE_ROOT}/aip/grammar)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/grammar ${AIP_INCLUDE_ROOT}/aip/grammar SYMBOLIC)
 endif()
 configure_file(version.hpp.in ${AIP_INCLUDE_ROOT}/aip/version.hpp @ONLY)
+# The entry header for embedders, <aip/aip.hpp>.
+if(NOT EXISTS ${AIP_INCLUDE_ROOT}/aip/aip.hpp)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/aip.hpp ${AIP_INCLUDE_ROOT}/aip/aip.hpp SYMBOLIC)
+endif()
 
 # The code generators: every codegen/NAME/*.cpp (a backend is its folder and its line in
 # codegen/backends.def). The simulator's page is compiled in as a string.
@@ -79,14 +83,30 @@ set_property(SOURCE support/file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   AIP_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/aip" AIP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(aip PUBLIC fmt::fmt Boost::boost PRIVATE aip::warnings $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_compile_features(aip PUBLIC cxx_std_20)
 target_compile_options(aip PUBLIC ${AIP_SANITIZER_FLAGS})
 target_link_options(aip PUBLIC ${AIP_SANITIZER_FLAGS})
 set_target_properties(aip PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME aip)
 
+# Only the API is installed: the headers a program that embeds aip includes, and what they
+# include. The analyser's, the grammar's and the registry's internals, and every detail/ folder,
+# stay in the tree.
+set(AIP_INTERNAL_HEADERS model/analyzer.hpp model/modules.hpp planner/relations.hpp temporal/io/lexer.hpp
+    codegen/register.hpp codegen/backends.def pipeline/report.hpp)
+set(AIP_INTERNAL_GRAMMAR_HEADERS rules.hpp rules_def.hpp tokens.hpp ast_adapted.hpp)
+set(excluded PATTERN detail EXCLUDE)
+foreach(header IN LISTS AIP_INTERNAL_HEADERS)
+  string(REPLACE "." "\\." header "${header}")
+  list(APPEND excluded REGEX "/engine/${header}$" EXCLUDE)
+endforeach()
 foreach(stage IN LISTS AIP_STAGES)
   install(DIRECTORY ${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aip/${stage}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*.def" ${excluded})
+endforeach()
+set(excluded "")
+foreach(header IN LISTS AIP_INTERNAL_GRAMMAR_HEADERS)
+  list(APPEND excluded PATTERN ${header} EXCLUDE)
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/grammar/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aip/grammar
-        FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${AIP_INCLUDE_ROOT}/aip/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aip)
+        FILES_MATCHING PATTERN "*.hpp" ${excluded})
+install(FILES ${AIP_INCLUDE_ROOT}/aip/version.hpp aip.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aip)

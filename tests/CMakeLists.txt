@@ -17,7 +17,7 @@ endif()
 # The installed package works for a project outside the tree.
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install
-                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DROOT=${PROJECT_SOURCE_DIR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install)
 

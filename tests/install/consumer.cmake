@@ -1,17 +1,46 @@
-# Installs the built aip into a fresh prefix, builds tests/install/consumer against it, runs it.
+# Installs the built aip into a fresh prefix, checks that only the API headers went there, builds
+# tests/install/consumer and docs/embedding.md's first C++ example against it, runs both: the
+# example, run from the repository's root, must print what the installed aipc prints.
+#   cmake -DBUILD=dir -DWORK=dir -DSOURCE=tests/install/consumer -DROOT=repo -DBUILD_TYPE=… -DCXX=… -P consumer.cmake
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix
                 RESULT_VARIABLE code OUTPUT_QUIET)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
-foreach(header aip/temporal/network.hpp aip/diag/diagnostic.hpp aip/diag/messages.def aip/version.hpp)
-  if(NOT EXISTS ${WORK}/prefix/include/${header})
+set(include ${WORK}/prefix/include)
+foreach(header aip/aip.hpp aip/pipeline/compilation.hpp aip/temporal/network.hpp aip/diag/diagnostic.hpp aip/diag/messages.def
+               aip/version.hpp aip/grammar/ast.hpp)
+  if(NOT EXISTS ${include}/${header})
     message(FATAL_ERROR "not installed: include/${header}")
   endif()
 endforeach()
+foreach(internal aip/model/analyzer.hpp aip/model/modules.hpp aip/grammar/rules_def.hpp aip/grammar/tokens.hpp
+                 aip/grammar/rules.hpp aip/grammar/ast_adapted.hpp aip/codegen/register.hpp aip/codegen/backends.def
+                 aip/pipeline/report.hpp aip/temporal/io/lexer.hpp aip/planner/relations.hpp)
+  if(EXISTS ${include}/${internal})
+    message(FATAL_ERROR "an internal header is installed: include/${internal}")
+  endif()
+endforeach()
+file(GLOB_RECURSE detail LIST_DIRECTORIES true ${include}/*)
+list(FILTER detail INCLUDE REGEX "/detail(/|$)")
+if(detail)
+  message(FATAL_ERROR "internal headers are installed: ${detail}")
+endif()
+
+# The example is the first ```cpp block of docs/embedding.md.
+file(READ ${ROOT}/docs/embedding.md doc)
+string(REGEX MATCH "```cpp\n[^`]*```" block "${doc}")
+if(NOT block)
+  message(FATAL_ERROR "docs/embedding.md has no ```cpp block")
+endif()
+string(REGEX REPLACE "^```cpp\n" "" block "${block}")
+string(REGEX REPLACE "```$" "" block "${block}")
+file(WRITE ${WORK}/embedding_example.cpp "${block}")
+
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${WORK}/prefix
                         -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX}
+                        -DEMBEDDING_EXAMPLE=${WORK}/embedding_example.cpp
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
@@ -21,6 +50,21 @@ if(NOT code EQUAL 0)
   message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
 endif()
 execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE code OUTPUT_VARIABLE out)
-if(NOT code EQUAL 0 OR NOT out MATCHES "task1 \\[<, m, o\\] task3")
+if(NOT code EQUAL 0 OR NOT out MATCHES "task1 \\[<, m, o\\] task3" OR NOT out MATCHES "data: ${WORK}/prefix/share/aip\n")
   message(FATAL_ERROR "the consumer answered wrongly (exit ${code}): ${out}")
+endif()
+
+execute_process(COMMAND ${WORK}/build/embedding_example WORKING_DIRECTORY ${ROOT}
+                RESULT_VARIABLE code OUTPUT_VARIABLE program ERROR_VARIABLE err)
+if(NOT code EQUAL 0 OR NOT program MATCHES "^\\.PROGRAM replace\\.board\\.7\\(\\)")
+  message(FATAL_ERROR "docs/embedding.md's example failed (exit ${code}):\n${program}\n${err}")
+endif()
+execute_process(COMMAND ${WORK}/prefix/bin/aipc compile examples/replace-pcb.aip --problem replace-board-7 --agent puma-560
+                        --target val2
+                WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE code OUTPUT_VARIABLE expected ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "the installed aipc failed (exit ${code}):\n${err}")
+endif()
+if(NOT program STREQUAL expected)
+  message(FATAL_ERROR "docs/embedding.md's example printed:\n${program}\nbut aipc compile prints:\n${expected}")
 endif()
