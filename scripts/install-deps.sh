@@ -22,6 +22,7 @@ test_packages=(
   chromium                             # runs the simulator page in tests (headless)
   espeak-ng sox                        # speaks the English procedure (--speak); measures it in tests
   python3-jsonschema                   # validates the JSON output against docs/schema in tests
+  python3-dev pybind11-dev python3-pytest  # the Python module aip and its tests
 )
 if [ "${1:-}" = --build ]; then
   shift

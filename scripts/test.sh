@@ -14,7 +14,7 @@ jobs=$(nproc)
 # the compile time of -O2 -g; no NDEBUG, so the libraries' own assertions are checked too. The
 # fuzzer's coverage instrumentation goes on the library (AIP_BUILD_FUZZERS).
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' \
-  -DAIP_WERROR=ON -DAIP_SANITIZE='address;undefined' -DAIP_BUILD_FUZZERS=ON >/dev/null
+  -DAIP_WERROR=ON -DAIP_SANITIZE='address;undefined' -DAIP_BUILD_FUZZERS=ON -DAIP_BUILD_PYTHON=ON >/dev/null
 cmake --build "$build" -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -68,3 +68,23 @@ endif()
 if(NOT program STREQUAL expected)
   message(FATAL_ERROR "docs/embedding.md's example printed:\n${program}\nbut aipc compile prints:\n${expected}")
 endif()
+
+# docs/embedding.md's first Python example, against the installed module.
+if(PYTHON)
+  string(REGEX MATCH "```python\n[^`]*```" block "${doc}")
+  if(NOT block)
+    message(FATAL_ERROR "docs/embedding.md has no ```python block")
+  endif()
+  string(REGEX REPLACE "^```python\n" "" block "${block}")
+  string(REGEX REPLACE "```$" "" block "${block}")
+  file(WRITE ${WORK}/embedding_example.py "${block}")
+  if(NOT EXISTS ${WORK}/prefix/lib/python3/dist-packages/aip/__init__.py)
+    message(FATAL_ERROR "the Python module is not installed under lib/python3/dist-packages/aip")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK}/prefix/lib/python3/dist-packages LD_PRELOAD=${PRELOAD}
+                          ASAN_OPTIONS=detect_leaks=0 ${PYTHON} ${WORK}/embedding_example.py
+                  WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE code OUTPUT_VARIABLE program ERROR_VARIABLE err)
+  if(NOT code EQUAL 0 OR NOT program STREQUAL expected)
+    message(FATAL_ERROR "docs/embedding.md's Python example (exit ${code}) printed:\n${program}\n${err}\nbut aipc compile prints:\n${expected}")
+  endif()
+endif()
