@@ -28,15 +28,18 @@ if(detail)
   message(FATAL_ERROR "internal headers are installed: ${detail}")
 endif()
 
-# The example is the first ```cpp block of docs/embedding.md.
+# The examples are the first ```cpp and ```python blocks of docs/embedding.md.
 file(READ ${ROOT}/docs/embedding.md doc)
-string(REGEX MATCH "```cpp\n[^`]*```" block "${doc}")
-if(NOT block)
-  message(FATAL_ERROR "docs/embedding.md has no ```cpp block")
-endif()
-string(REGEX REPLACE "^```cpp\n" "" block "${block}")
-string(REGEX REPLACE "```$" "" block "${block}")
-file(WRITE ${WORK}/embedding_example.cpp "${block}")
+function(write_example language file)
+  string(REGEX MATCH "```${language}\n[^`]*```" block "${doc}")
+  if(NOT block)
+    message(FATAL_ERROR "docs/embedding.md has no ```${language} block")
+  endif()
+  string(REGEX REPLACE "^```${language}\n" "" block "${block}")
+  string(REGEX REPLACE "```$" "" block "${block}")
+  file(WRITE ${file} "${block}")
+endfunction()
+write_example(cpp ${WORK}/embedding_example.cpp)
 
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${WORK}/prefix
                         -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX}
@@ -71,13 +74,7 @@ endif()
 
 # docs/embedding.md's first Python example, against the installed module.
 if(PYTHON)
-  string(REGEX MATCH "```python\n[^`]*```" block "${doc}")
-  if(NOT block)
-    message(FATAL_ERROR "docs/embedding.md has no ```python block")
-  endif()
-  string(REGEX REPLACE "^```python\n" "" block "${block}")
-  string(REGEX REPLACE "```$" "" block "${block}")
-  file(WRITE ${WORK}/embedding_example.py "${block}")
+  write_example(python ${WORK}/embedding_example.py)
   if(NOT EXISTS ${WORK}/prefix/lib/python3/dist-packages/aip/__init__.py)
     message(FATAL_ERROR "the Python module is not installed under lib/python3/dist-packages/aip")
   endif()
