@@ -46,6 +46,13 @@ add_library(aip
   planner/check.cpp
   planner/planner.cpp
   translate/physical.cpp
+  translate/binding.cpp
+  translate/step_model.cpp
+  translate/simulation.cpp
+  translate/agent_network.cpp
+  translate/ordering.cpp
+  translate/endpoint.cpp
+  translate/closure.cpp
   translate/translate.cpp
   codegen/registry.cpp
   codegen/trace.cpp

@@ -1,0 +1,96 @@
+// Binding the plan's free variables for the agent.
+#include "aip/translate/detail/binding.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace aip::translate::detail {
+
+using planner::ConstId;
+using planner::Term;
+
+namespace {
+
+// Every variable of the class `rep` stands for takes `value`.
+void set_class(planner::Plan& plan, planner::VarId rep, ConstId value) {
+  for (std::size_t v = 0; v < plan.classes.size() && v < plan.values.size(); ++v) {
+    if (plan.classes[v] == Term::var(rep)) plan.values[v] = Term::constant(value);
+  }
+}
+
+// The objects of the world, in its order, that class `c` may be: those with its restriction
+// that the plan's separations keep apart from nothing already `chosen` they must differ from.
+std::vector<ConstId> candidates(planner::Domain& d, const planner::World& world, const planner::Plan& plan, Term c,
+                                const std::map<planner::VarId, ConstId>& chosen, std::size_t max_candidates) {
+  std::vector<ConstId> fits;
+  for (const model::Instance* x : world.objects) {
+    if (fits.size() >= max_candidates) break;
+    const model::Characteristic* r = plan.vars.vars[c.id].restriction;
+    if (r && !x->has(r)) continue;
+    const ConstId k = d.constants.object(x);
+    const bool apart = std::all_of(plan.distinct.begin(), plan.distinct.end(), [&](const auto& p) {
+      const Term other = p.first == c ? p.second : p.second == c ? p.first : Term::var(c.id);
+      if (other == Term::var(c.id)) return true;
+      if (!other.is_var()) return other.id != k;
+      auto it = chosen.find(other.id);
+      return it == chosen.end() || it->second != k;
+    });
+    if (apart) fits.push_back(k);
+  }
+  return fits;
+}
+
+}  // namespace
+
+void bind_variables(planner::Domain& d, const planner::World& world, planner::Plan& plan, const model::Instance& agent,
+                    std::size_t max_candidates, std::vector<Binding>& bindings, std::vector<Rejection>& rejections) {
+  const std::size_t n = plan.vars.vars.size();
+  std::map<planner::VarId, ConstId> chosen;
+  for (planner::VarId v = 0; v < n && v < plan.classes.size(); ++v) {
+    const Term c = plan.classes[v];
+    if (!c.is_var() || chosen.count(c.id)) continue;
+    const std::vector<ConstId> fits = candidates(d, world, plan, c, chosen, max_candidates);
+    if (fits.empty()) {
+      Rejection r;
+      r.kind = Rejection::Kind::binding;
+      r.message = fmt::format("no object of the world can be {}", plan.vars.vars[c.id].name);
+      rejections.push_back(std::move(r));
+      return;
+    }
+    // The first that the agent can handle: physical validation of the plan with it.
+    std::size_t pick = 0;
+    for (std::size_t i = 0; i < fits.size(); ++i) {
+      set_class(plan, c.id, fits[i]);
+      if (physical_rejections(d, world, plan, agent).empty()) {
+        pick = i;
+        break;
+      }
+    }
+    set_class(plan, c.id, fits[pick]);
+    chosen[c.id] = fits[pick];
+    Binding b;
+    b.var = c.id;
+    b.name = plan.vars.vars[c.id].name;
+    b.value = fits[pick];
+    b.free = true;
+    for (std::size_t i = 0; i < fits.size(); ++i) {
+      if (i != pick) b.alternatives.push_back(fits[i]);
+    }
+    bindings.push_back(std::move(b));
+  }
+  // The variables the plan bound, in their order.
+  for (planner::VarId v = 0; v < n && v < plan.values.size(); ++v) {
+    const Term c = v < plan.classes.size() ? plan.classes[v] : plan.values[v];
+    if (c.is_var() || plan.vars.vars[v].derived) continue;
+    if (plan.values[v].is_var() || d.constants.value(plan.values[v].id).kind != model::Value::Kind::object) continue;
+    Binding b;
+    b.var = v;
+    b.name = plan.vars.vars[v].name;
+    b.value = plan.values[v].id;
+    bindings.push_back(std::move(b));
+  }
+}
+
+}  // namespace aip::translate::detail

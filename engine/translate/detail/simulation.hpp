@@ -1,0 +1,119 @@
+// Functional simulation: the world as the agent's plan changes it, stage by stage ("virtual
+// copies" of the objects, paper §3.3), with the agent's per-arm state; whether a stage's steps
+// can be done together as it starts, and what they write.
+// Internal to engine/translate: the headers of detail/ are not part of the public API.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "aip/translate/detail/step_model.hpp"
+#include "aip/translate/physical.hpp"
+
+namespace aip::translate::detail {
+
+/// A value written over the initial state, and the plan step whose effect it is.
+struct Write {
+  planner::ConstId value = 0;
+  int writer = -1;
+};
+
+/// The old writes an `Overlay::set` replaced, for undo.
+using Journal = std::vector<std::pair<planner::Fluent, std::optional<Write>>>;
+
+/// The world as a translation simulates it: the initial state and the writes of the steps done.
+class Overlay {
+ public:
+  explicit Overlay(const planner::State& base) : base_(&base) {}
+  [[nodiscard]] std::optional<planner::ConstId> get(const planner::Fluent& f) const {
+    if (auto it = writes_.find(f); it != writes_.end()) return it->second.value;
+    return base_->get(f);
+  }
+  /// The step that last wrote `f`, or -1 if its value is the initial state's.
+  [[nodiscard]] int writer(const planner::Fluent& f) const {
+    auto it = writes_.find(f);
+    return it == writes_.end() ? -1 : it->second.writer;
+  }
+  /// Sets `f`; with a journal, the old write is kept for undo.
+  void set(const planner::Fluent& f, Write w, Journal* journal) {
+    auto it = writes_.find(f);
+    if (journal) journal->emplace_back(f, it == writes_.end() ? std::nullopt : std::optional<Write>(it->second));
+    if (it == writes_.end()) writes_.emplace(f, w);
+    else it->second = w;
+  }
+  /// Undoes the sets journalled after `mark`.
+  void undo(Journal& journal, std::size_t mark) {
+    while (journal.size() > mark) {
+      auto& [f, old] = journal.back();
+      if (old) writes_[f] = *old;
+      else writes_.erase(f);
+      journal.pop_back();
+    }
+  }
+
+ private:
+  const planner::State* base_;
+  std::unordered_map<planner::Fluent, Write, planner::FluentHash> writes_;
+};
+
+/// Ground fluents and the values written to them.
+using Writes = std::vector<std::pair<planner::Fluent, planner::ConstId>>;
+
+/// A failed attempt to extend an ordering: what failed, for the rejection.
+struct Failure {
+  Rejection::Kind kind = Rejection::Kind::functional;
+  int step = -1, other = -1;
+  std::string message;
+  const model::Condition* condition = nullptr;
+  bool reason = true;  ///< false: a stage the search should not have built, no reason to give
+
+  static Failure not_ready(int step = -1) { return {Rejection::Kind::functional, step, -1, {}, nullptr, false}; }
+};
+
+/// The agent's plan simulated over the world. Every check reads the world as a stage starts.
+class Simulation {
+ public:
+  Simulation(const planner::Domain& d, const PlanModel& m) : d_(d), m_(m) {}
+
+  /// Whether the agent can do steps x and y at the same time where it and their objects are:
+  /// not if one moves the agent, nor if their objects are farther apart than it reaches.
+  [[nodiscard]] std::optional<Failure> apart(const Overlay& world, int x, int y) const;
+
+  /// Whether `steps` (plan steps, primitives) can be one stage as it starts in `world`: every
+  /// higher-level step not yet started (by `span`) keeps its conditions as it starts with them,
+  /// each step's conditions hold on arms of its own (the arm that last worked on its object,
+  /// by `last_arm`, tried first), no step undoes another's condition and no two write different
+  /// values to one fluent. `arms` receives the arms each step is done with.
+  [[nodiscard]] std::optional<Failure> stage_holds(const Overlay& world, const std::vector<int>& steps,
+                                                   const std::vector<std::pair<int, int>>& span,
+                                                   const std::map<planner::ConstId, int>& last_arm,
+                                                   std::vector<std::vector<int>>* arms) const;
+
+  /// What step `s` writes when done with `arms`, its values read in `world` as the stage starts.
+  [[nodiscard]] Writes effects(const Overlay& world, int s, const std::vector<int>& arms) const;
+
+  /// The goal, once every primitive is done.
+  [[nodiscard]] std::optional<Failure> goal_holds(const Overlay& world) const;
+
+ private:
+  struct View;
+
+  [[nodiscard]] std::optional<Failure> conditions_hold(const Overlay& world, int s, const Writes* extra, int arm) const;
+  [[nodiscard]] std::vector<int> arm_preference(const std::map<planner::ConstId, int>& last_arm, int s) const;
+  [[nodiscard]] std::optional<planner::ConstId> place_of(const Overlay& world, int s) const;
+  [[nodiscard]] bool within_reach(planner::ConstId a, planner::ConstId b) const;
+  [[nodiscard]] planner::Fluent hop(const RootedPath& p, std::size_t i, planner::ConstId at, int arm) const;
+  [[nodiscard]] std::optional<planner::ConstId> view_path(const View& v, const RootedPath& p, std::size_t count,
+                                                          int arm) const;
+  [[nodiscard]] std::string fluent_text(const planner::Fluent& f) const;
+  [[nodiscard]] std::string value_text(std::optional<planner::ConstId> v) const;
+
+  const planner::Domain& d_;
+  const PlanModel& m_;
+};
+
+}  // namespace aip::translate::detail

@@ -1,0 +1,86 @@
+// The step model: what each step of a plan reads and writes for one agent, how many arms it
+// needs, and where it sits in the hierarchy, computed once before any ordering is tried.
+// Internal to engine/translate: the headers of detail/ are not part of the public API.
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "aip/planner/check.hpp"
+#include "aip/planner/planner.hpp"
+
+namespace aip::translate::detail {
+
+/// A path of an agent constraint with its root resolved for one step: `self.holding`,
+/// `O?.location` with O? the step's object, a value.
+struct RootedPath {
+  std::optional<planner::ConstId> root;  ///< nullopt: a variable the step does not bind
+  std::vector<planner::Symbol> attrs;
+  const model::Path* path = nullptr;
+  bool per_arm = false;  ///< starts at the agent with a property each arm has its own of
+};
+
+/// One of the agent's functional conditions or effects on one step.
+struct AgentRule {
+  const model::Condition* condition = nullptr;
+  RootedPath lhs, rhs;
+};
+
+/// Everything the simulation needs of one plan step.
+struct StepModel {
+  std::vector<planner::GroundCondition> conditions;          ///< the plan's, at its start
+  std::vector<std::pair<planner::Fluent, planner::ConstId>> effects;  ///< the plan's, at its end
+  std::vector<AgentRule> agent_conditions;                   ///< the agent's functional preconditions
+  std::vector<AgentRule> agent_effects;
+  std::string call;
+  int hands = 1;  ///< arms it occupies: its object's hands-needed
+  /// It writes state of the whole agent (`self.location`): it moves the agent, so nothing else
+  /// can be done during it.
+  bool moves_agent = false;
+};
+
+/// The plan and the agent as the simulation and both methods read them. Built once by
+/// `model_plan`; nothing changes it afterwards.
+struct PlanModel {
+  const planner::Plan* plan = nullptr;  ///< as bound for the agent
+  const model::Instance* agent = nullptr;
+  int capacity = 1;                           ///< the agent's arms
+  std::vector<planner::GroundCondition> goals;
+  std::vector<StepModel> steps;               ///< per plan step (the initial state's and the goal's empty)
+  std::vector<int> primitives;                ///< plan steps of the primitives, in plan order
+  std::vector<std::vector<int>> ancestors;    ///< per plan step, nearest first
+  std::vector<std::vector<int>> children;     ///< per plan step + 1 (0: the top): its subtasks
+  std::set<planner::Symbol> per_arm;          ///< agent properties each arm has its own of
+  std::vector<planner::ConstId> arm_consts;   ///< per arm: the constant that names it in a fluent
+  planner::Symbol location = 0;               ///< `location`: where an object is
+  std::optional<double> reach;                ///< the agent's reach, metres, if it gives one
+
+  [[nodiscard]] const planner::PlanStep& step(int s) const { return plan->steps[static_cast<std::size_t>(s)]; }
+  [[nodiscard]] const StepModel& of(int s) const { return steps[static_cast<std::size_t>(s)]; }
+  [[nodiscard]] bool is_primitive(int s) const { return step(s).primitive != nullptr; }
+  /// The subtasks of `parent` (-1: the top steps).
+  [[nodiscard]] const std::vector<int>& children_of(int parent) const {
+    return children[static_cast<std::size_t>(parent + 1)];
+  }
+  /// True if one of x and y is an ancestor of the other.
+  [[nodiscard]] bool related(int x, int y) const;
+  /// The parents (-1: the top), deepest first: the order in which the paper's method works up
+  /// from the level above the primitives.
+  [[nodiscard]] std::vector<int> levels() const;
+  /// The object step `s` acts on (its first argument), if the plan binds it.
+  [[nodiscard]] std::optional<planner::ConstId> patient(int s) const;
+  /// `grasp-1 grasp(w1)`: the step's name and call, as failures name it.
+  [[nodiscard]] std::string name(int s) const;
+};
+
+/// The agent's arms (`arms`, at least 1).
+[[nodiscard]] int capacity(const model::Instance& agent);
+
+/// Models every step of `plan` (bound for `agent`, found for `world`).
+[[nodiscard]] PlanModel model_plan(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
+                                   const model::Instance& agent);
+
+}  // namespace aip::translate::detail

@@ -1,0 +1,165 @@
+// The step model of a plan for one agent: the plan's ground conditions and effects per step, the
+// agent's functional rules on each primitive, the arms each needs, and the hierarchy.
+#include "aip/translate/detail/step_model.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "aip/translate/physical.hpp"
+
+namespace aip::translate::detail {
+
+using planner::ConstId;
+using planner::Fluent;
+using planner::Symbol;
+using planner::Term;
+
+bool PlanModel::related(int x, int y) const {
+  const auto& ax = ancestors[static_cast<std::size_t>(x)];
+  const auto& ay = ancestors[static_cast<std::size_t>(y)];
+  return std::find(ax.begin(), ax.end(), y) != ax.end() || std::find(ay.begin(), ay.end(), x) != ay.end();
+}
+
+std::vector<int> PlanModel::levels() const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    if (!children[i].empty()) out.push_back(static_cast<int>(i) - 1);
+  }
+  auto depth = [&](int t) { return t < 0 ? 0 : ancestors[static_cast<std::size_t>(t)].size() + 1; };
+  std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return depth(a) > depth(b); });
+  return out;
+}
+
+std::optional<ConstId> PlanModel::patient(int s) const {
+  const auto& args = step(s).args;
+  if (args.empty()) return std::nullopt;
+  const Term t = args[0].is_var() && args[0].id < plan->values.size() ? plan->values[args[0].id] : args[0];
+  return t.is_var() ? std::nullopt : std::optional<ConstId>(t.id);
+}
+
+std::string PlanModel::name(int s) const { return fmt::format("{} {}", step(s).name, of(s).call); }
+
+int capacity(const model::Instance& agent) {
+  auto it = agent.values.find("arms");
+  if (it == agent.values.end() || it->second.kind != model::Value::Kind::quantity) return 1;
+  return std::max(1, static_cast<int>(it->second.quantity.si));
+}
+
+namespace {
+
+// Each arm has its own copy of the state its characteristic declares (what it holds); the rest
+// of the agent's state (where it is) is the agent's.
+std::set<Symbol> per_arm_properties(planner::Domain& d, const model::Instance& agent, const std::set<std::string>& written) {
+  std::set<Symbol> out;
+  const auto& arm_kinds = d.declaring("arms");  // the characteristics that declare `arms`
+  for (const model::Property* q : agent.properties) {
+    if (written.count(q->name) && std::find(arm_kinds.begin(), arm_kinds.end(), q->declared_in) != arm_kinds.end()) {
+      out.insert(d.symbols.intern(q->name));
+    }
+  }
+  return out;
+}
+
+// The agent's functional conditions and effects on a step of `primitive` with arguments `args`.
+void model_agent_rules(planner::Domain& d, const model::Instance& agent, ConstId self, const model::Primitive* primitive,
+                       const std::vector<Term>& args, const std::set<std::string>& written,
+                       const std::set<Symbol>& per_arm, StepModel& m) {
+  for (const model::Characteristic* c : agent.linearization) {
+    for (const model::Constraint& k : c->constraints) {
+      if (k.primitive != primitive) continue;
+      std::map<std::string, ConstId> names;
+      for (std::size_t p = 0; p < k.params.size() && p < args.size(); ++p) {
+        if (!args[p].is_var()) names[k.params[p]] = args[p].id;
+      }
+      auto rooted = [&](const model::Path& p) {
+        RootedPath r;
+        r.path = &p;
+        for (const std::string& a : p.attrs) r.attrs.push_back(d.symbols.intern(a));
+        r.per_arm = p.root.kind == model::Term::Kind::self && !r.attrs.empty() && per_arm.count(r.attrs[0]) > 0;
+        switch (p.root.kind) {
+          case model::Term::Kind::self: r.root = self; break;
+          case model::Term::Kind::object: r.root = d.constants.object(p.root.object); break;
+          case model::Term::Kind::value: r.root = d.constants.intern(p.root.value); break;
+          case model::Term::Kind::variable:
+            if (auto it = names.find(p.root.variable); it != names.end()) r.root = it->second;
+            break;
+        }
+        return r;
+      };
+      for (const auto* block : {&k.conditions.subgoals, &k.conditions.preconditions}) {
+        for (const model::Condition& cond : *block) {
+          if (!reads_written(cond.lhs, written) && !reads_written(cond.rhs, written)) continue;  // physical: checked already
+          m.agent_conditions.push_back({&cond, rooted(cond.lhs), rooted(cond.rhs)});
+        }
+      }
+      for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
+        for (const model::Condition& e : *block) {
+          m.agent_effects.push_back({&e, rooted(e.lhs), rooted(e.rhs)});
+          const RootedPath& w = m.agent_effects.back().lhs;
+          if (e.lhs.root.kind == model::Term::Kind::self && w.attrs.size() == 1 && !w.per_arm) m.moves_agent = true;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+PlanModel model_plan(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
+                     const model::Instance& agent) {
+  PlanModel out;
+  out.plan = &plan;
+  out.agent = &agent;
+  const std::set<std::string> written = written_attributes(d.model);
+  const planner::GroundPlan g = planner::ground(d, plan, &out.goals);
+  out.steps.resize(plan.steps.size());
+  const ConstId self = d.constants.object(&agent);
+  out.capacity = capacity(agent);
+  if (out.capacity > 1) out.per_arm = per_arm_properties(d, agent, written);
+  for (int a = 0; a < out.capacity; ++a) {
+    model::Value v;
+    v.kind = model::Value::Kind::quantity;
+    v.quantity.si = a;
+    out.arm_consts.push_back(d.constants.intern(v));
+  }
+  const Symbol hands_needed = d.symbols.intern("hands-needed");
+  out.location = d.symbols.intern("location");
+  if (auto r = agent.values.find("reach"); r != agent.values.end() && r->second.kind == model::Value::Kind::quantity) {
+    out.reach = r->second.quantity.si;
+  }
+  for (std::size_t i = 2; i < plan.steps.size(); ++i) {
+    const planner::PlanStep& s = plan.steps[i];
+    StepModel& m = out.steps[i];
+    m.conditions = g.steps[i].conditions;
+    m.effects = g.steps[i].effects;
+    m.call = planner::call_text(d, plan, s);
+    if (!s.primitive) continue;
+    out.primitives.push_back(static_cast<int>(i));
+    std::vector<Term> args;
+    for (const Term& t : s.args) args.push_back(t.is_var() && t.id < plan.values.size() ? plan.values[t.id] : t);
+    if (!args.empty() && !args[0].is_var()) {
+      if (auto h = world.initial.get(Fluent{hands_needed, {args[0]}})) {
+        const model::Value& hv = d.constants.value(*h);
+        if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, out.capacity);
+      }
+    }
+    model_agent_rules(d, agent, self, s.primitive, args, written, out.per_arm, m);
+  }
+  // Subtasks by parent (index parent + 1: the top steps first), and ancestors, nearest first.
+  out.children.assign(plan.steps.size() + 1, {});
+  for (std::size_t i = 2; i < plan.steps.size(); ++i) {
+    out.children[static_cast<std::size_t>(plan.steps[i].parent + 1)].push_back(static_cast<int>(i));
+  }
+  out.ancestors.resize(plan.steps.size());
+  for (std::size_t i = 2; i < plan.steps.size(); ++i) {
+    for (int p = plan.steps[i].parent, guard = 0; p >= 0 && guard < 100'000;
+         p = plan.steps[static_cast<std::size_t>(p)].parent, ++guard) {
+      out.ancestors[i].push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace aip::translate::detail
