@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "aip/translate/detail/physical.hpp"
+
 namespace aip::translate::detail {
 
 using planner::ConstId;
@@ -45,7 +47,8 @@ std::vector<ConstId> candidates(planner::Domain& d, const planner::World& world,
 }  // namespace
 
 void bind_variables(planner::Domain& d, const planner::World& world, planner::Plan& plan, const model::Instance& agent,
-                    std::size_t max_candidates, std::vector<Binding>& bindings, std::vector<Rejection>& rejections) {
+                    const std::set<std::string>& written, std::size_t max_candidates, std::vector<Binding>& bindings,
+                    std::vector<Rejection>& rejections) {
   const std::size_t n = plan.vars.vars.size();
   std::map<planner::VarId, ConstId> chosen;
   for (planner::VarId v = 0; v < n && v < plan.classes.size(); ++v) {
@@ -63,7 +66,7 @@ void bind_variables(planner::Domain& d, const planner::World& world, planner::Pl
     std::size_t pick = 0;
     for (std::size_t i = 0; i < fits.size(); ++i) {
       set_class(plan, c.id, fits[i]);
-      if (physical_rejections(d, world, plan, agent).empty()) {
+      if (physical_rejections(d, world, plan, agent, written).empty()) {
         pick = i;
         break;
       }

@@ -99,13 +99,13 @@ void breadth_first(OrderingSearch& search, const TranslateLimits& limits, AgentP
         frontier.clear();
         break;
       }
-      std::vector<std::vector<int>> arms;
-      if (auto f = search.check_stage(p, stage, &arms)) {
+      StageDraft draft;
+      if (auto f = search.check_stage(p, stage, &draft)) {
         search.note_failure(p, *f);
         continue;
       }
       Progress q = p;
-      if (auto f = search.apply(q, stage, arms, nullptr)) {
+      if (auto f = search.apply(q, stage, draft, nullptr)) {
         search.note_failure(p, *f);
         continue;
       }

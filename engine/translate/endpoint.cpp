@@ -24,7 +24,7 @@ void endpoint_sets(const PlanModel& m, AgentPlan& out) {
   out.begin_set.assign(n, {});
   out.end_set.assign(n, {});
   const Relation starts = Relation(Base::starts) | Base::equal, finishes = Relation(Base::finishes) | Base::equal;
-  for (int parent : m.levels()) {
+  for (int parent : m.levels) {
     if (parent < 0) continue;
     const auto t = static_cast<std::size_t>(parent);
     for (int child : m.children_of(parent)) {
@@ -47,7 +47,7 @@ bool prune_for_capacity(const PlanModel& m, NetworkPruning& pruning) {
   if (m.capacity > 1) return true;
   const Relation together = Relation(Base::starts) | Base::started_by | Base::finishes | Base::finished_by | Base::equal;
   const Relation within = Relation(Base::during);
-  for (int parent : m.levels()) {
+  for (int parent : m.levels) {
     const std::vector<int>& kids = m.children_of(parent);
     for (std::size_t i = 0; i < kids.size(); ++i) {
       for (std::size_t j = i + 1; j < kids.size(); ++j) {
@@ -139,13 +139,13 @@ void depth_first(OrderingSearch& search, const TranslateLimits& limits, AgentPla
       return;
     }
     const std::vector<int> stage = top.options[top.next++];
-    std::vector<std::vector<int>> arms;
-    if (auto f = search.check_stage(p, stage, &arms)) {
+    StageDraft draft;
+    if (auto f = search.check_stage(p, stage, &draft)) {
       search.note_failure(p, *f);
       continue;
     }
     Undo u;
-    std::optional<Failure> f = search.apply(p, stage, arms, &u);
+    std::optional<Failure> f = search.apply(p, stage, draft, &u);
     if (!f && p.done == search.model().primitives.size()) {
       f = search.goal_holds(p);
       if (!f) {

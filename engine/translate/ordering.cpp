@@ -78,7 +78,7 @@ std::vector<int> OrderingSearch::partners(const Progress& p, int a) const {
 }
 
 std::optional<Failure> OrderingSearch::check_stage(const Progress& p, const std::vector<int>& stage,
-                                                   std::vector<std::vector<int>>* arms) const {
+                                                   StageDraft* draft) const {
   int hands = 0;
   for (int a : stage) hands += m_.of(primitive(a)).hands;
   if (hands > m_.capacity) return Failure::not_ready();
@@ -103,21 +103,13 @@ std::optional<Failure> OrderingSearch::check_stage(const Progress& p, const std:
   // The world: every condition holds as the stage starts, on arms of its own for each step.
   std::vector<int> steps;
   for (int a : stage) steps.push_back(primitive(a));
-  return sim_.stage_holds(p.world, steps, p.span, p.last_arm, arms);
+  return sim_.stage_holds(p.world, steps, p.span, p.last_arm, draft);
 }
 
-std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>& stage,
-                                             const std::vector<std::vector<int>>& arms, Undo* undo) {
+std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>& stage, const StageDraft& draft,
+                                             Undo* undo) {
   const int at = static_cast<int>(p.stages.size());
-  Writes writes;
-  std::vector<int> writers;
-  for (std::size_t i = 0; i < stage.size(); ++i) {
-    const int x = primitive(stage[i]);
-    for (auto& fv : sim_.effects(p.world, x, arms[i])) {
-      writes.push_back(std::move(fv));
-      writers.push_back(x);
-    }
-  }
+  const std::vector<std::vector<int>>& arms = draft.arms;
   std::vector<int> closed;
   std::vector<int> steps;
   for (std::size_t i = 0; i < stage.size(); ++i) {
@@ -147,7 +139,9 @@ std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>
     undo->stage = stage;
     undo->journal = journal_.size();
   }
-  for (std::size_t i = 0; i < writes.size(); ++i) p.world.set(writes[i].first, {writes[i].second, writers[i]}, undo ? &journal_ : nullptr);
+  for (std::size_t i = 0; i < stage.size(); ++i) {
+    for (const auto& [f, v] : draft.writes[i]) p.world.set(f, {v, primitive(stage[i])}, undo ? &journal_ : nullptr);
+  }
   p.stages.push_back(steps);
   p.done += stage.size();
   // The constraints of a higher-level step are settled once both sides are done.
@@ -207,7 +201,6 @@ void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
   out.accepted = true;
   out.stages = p.stages;
   out.span = p.span;
-  out.arms.assign(m_.plan->steps.size(), {});
   std::vector<std::size_t> index(m_.plan->steps.size(), 0);
   for (std::size_t a = 0; a < m_.primitives.size(); ++a) {
     const auto x = static_cast<std::size_t>(m_.primitives[a]);

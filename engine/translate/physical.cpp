@@ -1,6 +1,8 @@
 // Physical validation of one agent against a plan's objects.
 #include "aip/translate/physical.hpp"
 
+#include "aip/translate/detail/physical.hpp"
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -45,8 +47,13 @@ bool reads_written(const model::Path& p, const std::set<std::string>& written) {
 
 std::vector<Rejection> physical_rejections(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
                                            const model::Instance& agent) {
+  return detail::physical_rejections(d, world, plan, agent, written_attributes(d.model));
+}
+
+std::vector<Rejection> detail::physical_rejections(planner::Domain& d, const planner::World& world,
+                                                   const planner::Plan& plan, const model::Instance& agent,
+                                                   const std::set<std::string>& written) {
   std::vector<Rejection> out;
-  const std::set<std::string> written = written_attributes(d.model);
   const ConstId self = d.constants.object(&agent);
   for (std::size_t i = 2; i < plan.steps.size(); ++i) {
     const planner::PlanStep& s = plan.steps[i];

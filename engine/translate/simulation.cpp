@@ -55,15 +55,18 @@ std::optional<Failure> Simulation::apart(const Overlay& world, int x, int y) con
 
 std::optional<Failure> Simulation::stage_holds(const Overlay& world, const std::vector<int>& steps,
                                                const std::vector<std::pair<int, int>>& span,
-                                               const std::map<ConstId, int>& last_arm,
-                                               std::vector<std::vector<int>>* arms) const {
-  // Every condition holds as the stage starts, on arms of its own for each step.
+                                               const std::map<ConstId, int>& last_arm, StageDraft* draft) const {
+  // Every condition holds as the stage starts, on arms of its own for each step; a higher-level
+  // step two of them start is checked once.
   std::vector<std::vector<int>> chosen;
   std::vector<bool> busy(static_cast<std::size_t>(m_.capacity), false);
+  std::vector<int> starting;
   for (int x : steps) {
     for (int t : m_.ancestors[static_cast<std::size_t>(x)]) {
       if (span[static_cast<std::size_t>(t)].first >= 0) continue;  // started already
+      if (std::find(starting.begin(), starting.end(), t) != starting.end()) continue;
       if (auto f = conditions_hold(world, t, nullptr, -1)) return f;
+      starting.push_back(t);
     }
     std::vector<int> mine;
     std::optional<Failure> first;
@@ -84,10 +87,12 @@ std::optional<Failure> Simulation::stage_holds(const Overlay& world, const std::
     chosen.push_back(std::move(mine));
   }
   // No step of the stage undoes another's condition, and no two write different values to one
-  // fluent.
-  if (steps.size() > 1) {
-    std::vector<Writes> writes;
+  // fluent. The writes are kept for the stage's application.
+  std::vector<Writes> writes;
+  if (steps.size() > 1 || draft) {
     for (std::size_t i = 0; i < steps.size(); ++i) writes.push_back(effects(world, steps[i], chosen[i]));
+  }
+  if (steps.size() > 1) {
     for (std::size_t i = 0; i < steps.size(); ++i) {
       for (std::size_t j = 0; j < steps.size(); ++j) {
         if (i == j) continue;
@@ -110,7 +115,7 @@ std::optional<Failure> Simulation::stage_holds(const Overlay& world, const std::
       }
     }
   }
-  if (arms) *arms = std::move(chosen);
+  if (draft) *draft = {std::move(chosen), std::move(writes)};
   return std::nullopt;
 }
 

@@ -22,23 +22,6 @@ bool PlanModel::related(int x, int y) const {
   return std::find(ax.begin(), ax.end(), y) != ax.end() || std::find(ay.begin(), ay.end(), x) != ay.end();
 }
 
-std::vector<int> PlanModel::levels() const {
-  std::vector<int> out;
-  for (std::size_t i = 0; i < children.size(); ++i) {
-    if (!children[i].empty()) out.push_back(static_cast<int>(i) - 1);
-  }
-  auto depth = [&](int t) { return t < 0 ? 0 : ancestors[static_cast<std::size_t>(t)].size() + 1; };
-  std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return depth(a) > depth(b); });
-  return out;
-}
-
-std::optional<ConstId> PlanModel::patient(int s) const {
-  const auto& args = step(s).args;
-  if (args.empty()) return std::nullopt;
-  const Term t = args[0].is_var() && args[0].id < plan->values.size() ? plan->values[args[0].id] : args[0];
-  return t.is_var() ? std::nullopt : std::optional<ConstId>(t.id);
-}
-
 std::string PlanModel::name(int s) const { return fmt::format("{} {}", step(s).name, of(s).call); }
 
 int capacity(const model::Instance& agent) {
@@ -108,12 +91,11 @@ void model_agent_rules(planner::Domain& d, const model::Instance& agent, ConstId
 }  // namespace
 
 PlanModel model_plan(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
-                     const model::Instance& agent) {
+                     const model::Instance& agent, const std::set<std::string>& written) {
   PlanModel out;
   out.plan = &plan;
   out.agent = &agent;
-  const std::set<std::string> written = written_attributes(d.model);
-  const planner::GroundPlan g = planner::ground(d, plan, &out.goals);
+  planner::GroundPlan g = planner::ground(d, plan, &out.goals);
   out.steps.resize(plan.steps.size());
   const ConstId self = d.constants.object(&agent);
   out.capacity = capacity(agent);
@@ -132,13 +114,14 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
   for (std::size_t i = 2; i < plan.steps.size(); ++i) {
     const planner::PlanStep& s = plan.steps[i];
     StepModel& m = out.steps[i];
-    m.conditions = g.steps[i].conditions;
-    m.effects = g.steps[i].effects;
+    m.conditions = std::move(g.steps[i].conditions);
+    m.effects = std::move(g.steps[i].effects);
     m.call = planner::call_text(d, plan, s);
-    if (!s.primitive) continue;
-    out.primitives.push_back(static_cast<int>(i));
     std::vector<Term> args;
     for (const Term& t : s.args) args.push_back(t.is_var() && t.id < plan.values.size() ? plan.values[t.id] : t);
+    if (!args.empty() && !args[0].is_var()) m.patient = args[0].id;
+    if (!s.primitive) continue;
+    out.primitives.push_back(static_cast<int>(i));
     if (!args.empty() && !args[0].is_var()) {
       if (auto h = world.initial.get(Fluent{hands_needed, {args[0]}})) {
         const model::Value& hv = d.constants.value(*h);
@@ -159,6 +142,11 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
       out.ancestors[i].push_back(p);
     }
   }
+  for (std::size_t i = 0; i < out.children.size(); ++i) {
+    if (!out.children[i].empty()) out.levels.push_back(static_cast<int>(i) - 1);
+  }
+  auto depth = [&](int t) { return t < 0 ? 0 : out.ancestors[static_cast<std::size_t>(t)].size() + 1; };
+  std::stable_sort(out.levels.begin(), out.levels.end(), [&](int a, int b) { return depth(a) > depth(b); });
   return out;
 }
 

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <set>
+#include <string>
 
 #include "aip/translate/detail/binding.hpp"
 #include "aip/translate/detail/methods.hpp"
+#include "aip/translate/detail/physical.hpp"
 #include "aip/translate/detail/relations.hpp"
 #include "aip/translate/detail/simulation.hpp"
 #include "aip/translate/detail/step_model.hpp"
@@ -64,11 +67,12 @@ void run(planner::Domain& d, const planner::World& world, const model::Instance&
   out.arm.assign(out.plan.steps.size(), -1);
   out.arms.assign(out.plan.steps.size(), {});
   out.span.assign(out.plan.steps.size(), {-1, -1});
-  detail::bind_variables(d, world, out.plan, agent, options.limits.max_candidates, out.bindings, out.rejections);
+  const std::set<std::string> written = written_attributes(d.model);
+  detail::bind_variables(d, world, out.plan, agent, written, options.limits.max_candidates, out.bindings, out.rejections);
   if (!out.rejections.empty()) return;
-  for (Rejection& r : physical_rejections(d, world, out.plan, agent)) out.rejections.push_back(std::move(r));
+  for (Rejection& r : detail::physical_rejections(d, world, out.plan, agent, written)) out.rejections.push_back(std::move(r));
   if (!out.rejections.empty()) return;
-  const detail::PlanModel model = detail::model_plan(d, world, out.plan, agent);
+  const detail::PlanModel model = detail::model_plan(d, world, out.plan, agent, written);
   out.capacity = model.capacity;
   out.network = out.plan.network;
   const detail::Simulation sim(d, model);

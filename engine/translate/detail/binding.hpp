@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "aip/translate/translate.hpp"
@@ -14,7 +16,9 @@ namespace aip::translate::detail {
 /// Binds the classes `plan` left free (`Plan::classes`) in `plan.values`, and lists every
 /// variable's object in `bindings`: the free ones first, then those the plan bound. A class with
 /// no candidate (at most `max_candidates` are tried) stops the binding with a rejection.
+/// `written` is `written_attributes(d.model)`.
 void bind_variables(planner::Domain& d, const planner::World& world, planner::Plan& plan, const model::Instance& agent,
-                    std::size_t max_candidates, std::vector<Binding>& bindings, std::vector<Rejection>& rejections);
+                    const std::set<std::string>& written, std::size_t max_candidates, std::vector<Binding>& bindings,
+                    std::vector<Rejection>& rejections);
 
 }  // namespace aip::translate::detail

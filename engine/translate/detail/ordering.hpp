@@ -62,15 +62,15 @@ class OrderingSearch {
   /// The unscheduled primitives that cannot follow `a`: they must share its stage.
   [[nodiscard]] std::vector<int> partners(const Progress& p, int a) const;
 
-  /// Whether `stage` (primitive indices) can be the next stage; nullopt if it can. `arms`
-  /// receives the arms each of its steps is done with.
+  /// Whether `stage` (primitive indices) can be the next stage; nullopt if it can. `draft`
+  /// receives the arms each of its steps is done with and what they write.
   [[nodiscard]] std::optional<Failure> check_stage(const Progress& p, const std::vector<int>& stage,
-                                                   std::vector<std::vector<int>>* arms = nullptr) const;
+                                                   StageDraft* draft = nullptr) const;
 
-  /// Adds `stage` to the ordering, its steps on `arms`; with an undo record, as the depth-first
-  /// search needs. Returns the failure of a constraint that the stage settles, if one fails.
-  std::optional<Failure> apply(Progress& p, const std::vector<int>& stage, const std::vector<std::vector<int>>& arms,
-                               Undo* undo);
+  /// Adds `stage` to the ordering as `check_stage` drafted it on `p`; with an undo record, as
+  /// the depth-first search needs. Returns the failure of a constraint that the stage settles,
+  /// if one fails.
+  std::optional<Failure> apply(Progress& p, const std::vector<int>& stage, const StageDraft& draft, Undo* undo);
 
   /// Takes the stage `u` recorded off the ordering.
   void revert(Progress& p, Undo& u);

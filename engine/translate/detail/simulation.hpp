@@ -74,6 +74,12 @@ struct Failure {
   static Failure not_ready(int step = -1) { return {Rejection::Kind::functional, step, -1, {}, nullptr, false}; }
 };
 
+/// A stage as its check found it: per step, the arms it is done with and what it writes.
+struct StageDraft {
+  std::vector<std::vector<int>> arms;
+  std::vector<Writes> writes;
+};
+
 /// The agent's plan simulated over the world. Every check reads the world as a stage starts.
 class Simulation {
  public:
@@ -87,11 +93,11 @@ class Simulation {
   /// higher-level step not yet started (by `span`) keeps its conditions as it starts with them,
   /// each step's conditions hold on arms of its own (the arm that last worked on its object,
   /// by `last_arm`, tried first), no step undoes another's condition and no two write different
-  /// values to one fluent. `arms` receives the arms each step is done with.
+  /// values to one fluent. `draft` receives the arms each step is done with and its writes.
   [[nodiscard]] std::optional<Failure> stage_holds(const Overlay& world, const std::vector<int>& steps,
                                                    const std::vector<std::pair<int, int>>& span,
                                                    const std::map<planner::ConstId, int>& last_arm,
-                                                   std::vector<std::vector<int>>* arms) const;
+                                                   StageDraft* draft) const;
 
   /// What step `s` writes when done with `arms`, its values read in `world` as the stage starts.
   [[nodiscard]] Writes effects(const Overlay& world, int s, const std::vector<int>& arms) const;

@@ -40,6 +40,7 @@ struct StepModel {
   /// It writes state of the whole agent (`self.location`): it moves the agent, so nothing else
   /// can be done during it.
   bool moves_agent = false;
+  std::optional<planner::ConstId> patient;  ///< the object it acts on (its first argument), if bound
 };
 
 /// The plan and the agent as the simulation and both methods read them. Built once by
@@ -53,6 +54,9 @@ struct PlanModel {
   std::vector<int> primitives;                ///< plan steps of the primitives, in plan order
   std::vector<std::vector<int>> ancestors;    ///< per plan step, nearest first
   std::vector<std::vector<int>> children;     ///< per plan step + 1 (0: the top): its subtasks
+  /// The parents (-1: the top), deepest first: the order in which the paper's method works up
+  /// from the level above the primitives.
+  std::vector<int> levels;
   std::set<planner::Symbol> per_arm;          ///< agent properties each arm has its own of
   std::vector<planner::ConstId> arm_consts;   ///< per arm: the constant that names it in a fluent
   planner::Symbol location = 0;               ///< `location`: where an object is
@@ -67,11 +71,8 @@ struct PlanModel {
   }
   /// True if one of x and y is an ancestor of the other.
   [[nodiscard]] bool related(int x, int y) const;
-  /// The parents (-1: the top), deepest first: the order in which the paper's method works up
-  /// from the level above the primitives.
-  [[nodiscard]] std::vector<int> levels() const;
   /// The object step `s` acts on (its first argument), if the plan binds it.
-  [[nodiscard]] std::optional<planner::ConstId> patient(int s) const;
+  [[nodiscard]] std::optional<planner::ConstId> patient(int s) const { return of(s).patient; }
   /// `grasp-1 grasp(w1)`: the step's name and call, as failures name it.
   [[nodiscard]] std::string name(int s) const;
 };
@@ -79,8 +80,9 @@ struct PlanModel {
 /// The agent's arms (`arms`, at least 1).
 [[nodiscard]] int capacity(const model::Instance& agent);
 
-/// Models every step of `plan` (bound for `agent`, found for `world`).
+/// Models every step of `plan` (bound for `agent`, found for `world`); `written` is
+/// `written_attributes(d.model)`.
 [[nodiscard]] PlanModel model_plan(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
-                                   const model::Instance& agent);
+                                   const model::Instance& agent, const std::set<std::string>& written);
 
 }  // namespace aip::translate::detail
