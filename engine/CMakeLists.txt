@@ -47,6 +47,7 @@ add_library(aip
   planner/planner.cpp
   translate/physical.cpp
   translate/binding.cpp
+  translate/step_constraints.cpp
   translate/step_model.cpp
   translate/simulation.cpp
   translate/agent_network.cpp

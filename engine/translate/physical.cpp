@@ -1,19 +1,18 @@
 // Physical validation of one agent against a plan's objects.
 #include "aip/translate/physical.hpp"
 
-#include "aip/translate/detail/physical.hpp"
-
 #include <algorithm>
-#include <map>
 #include <optional>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "aip/translate/detail/physical.hpp"
+#include "aip/translate/detail/step_constraints.hpp"
+
 namespace aip::translate {
 
 using planner::ConstId;
-using planner::Term;
 
 std::string_view to_string(Rejection::Kind k) {
   switch (k) {
@@ -67,68 +66,49 @@ std::vector<Rejection> detail::physical_rejections(planner::Domain& d, const pla
       out.push_back(std::move(r));
       continue;
     }
-    std::vector<Term> args;
-    for (const Term& t : s.args) args.push_back(t.is_var() && t.id < plan.values.size() ? plan.values[t.id] : t);
-    for (const model::Characteristic* c : agent.linearization) {
-      for (const model::Constraint& k : c->constraints) {
-        if (k.primitive != s.primitive) continue;
-        std::map<std::string, Term> names;
-        for (std::size_t p = 0; p < k.params.size() && p < args.size(); ++p) names[k.params[p]] = args[p];
-        // What a path starts from: the agent, a step argument, an object or a value.
-        auto root = [&](const model::Path& p) -> std::optional<ConstId> {
-          switch (p.root.kind) {
-            case model::Term::Kind::self: return self;
-            case model::Term::Kind::object: return d.constants.object(p.root.object);
-            case model::Term::Kind::value: return d.constants.intern(p.root.value);
-            case model::Term::Kind::variable: {
-              auto it = names.find(p.root.variable);
-              if (it == names.end() || it->second.is_var()) return std::nullopt;
-              return it->second.id;
-            }
-          }
-          return std::nullopt;
-        };
-        // These properties never change: their values are the initial state's.
-        auto value = [&](const model::Path& p) -> std::optional<ConstId> {
-          const std::optional<ConstId> r = root(p);
-          return r ? planner::path_value(d, world.initial, *r, p.attrs) : std::nullopt;
-        };
-        // `pump-27.mass = 14 kg`: the path with its root as bound, and its value.
-        auto shown = [&](const model::Path& p, ConstId v) {
-          std::string text = model::to_string(p);
-          if (const std::optional<ConstId> r = root(p); r && p.root.kind != model::Term::Kind::value) {
-            text = model::to_string(d.constants.value(*r));
-            for (const std::string& attr : p.attrs) text += "." + attr;
-          }
-          return text + " = " + model::to_string(d.constants.value(v));
-        };
-        for (const model::Condition& cond : k.conditions.preconditions) {
-          if (reads_written(cond.lhs, written) || reads_written(cond.rhs, written)) continue;  // functional
-          const std::optional<ConstId> lhs = value(cond.lhs), rhs = value(cond.rhs);
-          // An unknown value is the object model's gap, not a rejection.
-          if (!lhs || !rhs || planner::satisfies(d.constants, *lhs, cond.op, *rhs)) continue;
-          std::string compared = shown(cond.lhs, *lhs);
-          if (!cond.rhs.attrs.empty()) compared += ", " + shown(cond.rhs, *rhs);
-          Rejection rej;
-          rej.kind = Rejection::Kind::physical;
-          rej.step = static_cast<int>(i);
-          rej.condition = &cond;
-          rej.message = fmt::format("{} cannot {}: {} fails ({})", agent.name, call, model::to_string(cond), compared);
-          // Which side is the agent's capacity and which the object's property.
-          for (const model::Path* side : {&cond.lhs, &cond.rhs}) {
-            if (side->attrs.empty()) continue;
-            if (side->root.kind == model::Term::Kind::self) {
-              rej.agent_property = side->attrs.front();
-            } else if (const std::optional<ConstId> r = root(*side); r && !rej.object) {
-              const model::Value& v = d.constants.value(*r);
-              if (v.kind == model::Value::Kind::object) {
-                rej.object = v.object;
-                rej.object_property = side->attrs.front();
-              }
-            }
-          }
-          out.push_back(std::move(rej));
+    for (const detail::StepConstraint& sc : detail::step_constraints(agent, s.primitive, detail::bound_args(plan, s))) {
+      const model::Constraint& k = *sc.constraint;
+      auto root = [&](const model::Path& p) { return detail::path_root(d, p, self, sc); };
+      // These properties never change: their values are the initial state's.
+      auto value = [&](const model::Path& p) -> std::optional<ConstId> {
+        const std::optional<ConstId> r = root(p);
+        return r ? planner::path_value(d, world.initial, *r, p.attrs) : std::nullopt;
+      };
+      // `pump-27.mass = 14 kg`: the path with its root as bound, and its value.
+      auto shown = [&](const model::Path& p, ConstId v) {
+        std::string text = model::to_string(p);
+        if (const std::optional<ConstId> r = root(p); r && p.root.kind != model::Term::Kind::value) {
+          text = model::to_string(d.constants.value(*r));
+          for (const std::string& attr : p.attrs) text += "." + attr;
         }
+        return text + " = " + model::to_string(d.constants.value(v));
+      };
+      for (const model::Condition& cond : k.conditions.preconditions) {
+        if (reads_written(cond.lhs, written) || reads_written(cond.rhs, written)) continue;  // functional
+        const std::optional<ConstId> lhs = value(cond.lhs), rhs = value(cond.rhs);
+        // An unknown value is the object model's gap, not a rejection.
+        if (!lhs || !rhs || planner::satisfies(d.constants, *lhs, cond.op, *rhs)) continue;
+        std::string compared = shown(cond.lhs, *lhs);
+        if (!cond.rhs.attrs.empty()) compared += ", " + shown(cond.rhs, *rhs);
+        Rejection rej;
+        rej.kind = Rejection::Kind::physical;
+        rej.step = static_cast<int>(i);
+        rej.condition = &cond;
+        rej.message = fmt::format("{} cannot {}: {} fails ({})", agent.name, call, model::to_string(cond), compared);
+        // Which side is the agent's capacity and which the object's property.
+        for (const model::Path* side : {&cond.lhs, &cond.rhs}) {
+          if (side->attrs.empty()) continue;
+          if (side->root.kind == model::Term::Kind::self) {
+            rej.agent_property = side->attrs.front();
+          } else if (const std::optional<ConstId> r = root(*side); r && !rej.object) {
+            const model::Value& v = d.constants.value(*r);
+            if (v.kind == model::Value::Kind::object) {
+              rej.object = v.object;
+              rej.object_property = side->attrs.front();
+            }
+          }
+        }
+        out.push_back(std::move(rej));
       }
     }
   }

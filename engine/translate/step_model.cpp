@@ -3,10 +3,10 @@
 #include "aip/translate/detail/step_model.hpp"
 
 #include <algorithm>
-#include <map>
 
 #include <fmt/format.h>
 
+#include "aip/translate/detail/step_constraints.hpp"
 #include "aip/translate/physical.hpp"
 
 namespace aip::translate::detail {
@@ -49,40 +49,27 @@ std::set<Symbol> per_arm_properties(planner::Domain& d, const model::Instance& a
 void model_agent_rules(planner::Domain& d, const model::Instance& agent, ConstId self, const model::Primitive* primitive,
                        const std::vector<Term>& args, const std::set<std::string>& written,
                        const std::set<Symbol>& per_arm, StepModel& m) {
-  for (const model::Characteristic* c : agent.linearization) {
-    for (const model::Constraint& k : c->constraints) {
-      if (k.primitive != primitive) continue;
-      std::map<std::string, ConstId> names;
-      for (std::size_t p = 0; p < k.params.size() && p < args.size(); ++p) {
-        if (!args[p].is_var()) names[k.params[p]] = args[p].id;
+  for (const StepConstraint& sc : step_constraints(agent, primitive, args)) {
+    const model::Constraint& k = *sc.constraint;
+    auto rooted = [&](const model::Path& p) {
+      RootedPath r;
+      r.path = &p;
+      for (const std::string& a : p.attrs) r.attrs.push_back(d.symbols.intern(a));
+      r.per_arm = p.root.kind == model::Term::Kind::self && !r.attrs.empty() && per_arm.count(r.attrs[0]) > 0;
+      r.root = path_root(d, p, self, sc);
+      return r;
+    };
+    for (const auto* block : {&k.conditions.subgoals, &k.conditions.preconditions}) {
+      for (const model::Condition& cond : *block) {
+        if (!reads_written(cond.lhs, written) && !reads_written(cond.rhs, written)) continue;  // physical: checked already
+        m.agent_conditions.push_back({&cond, rooted(cond.lhs), rooted(cond.rhs)});
       }
-      auto rooted = [&](const model::Path& p) {
-        RootedPath r;
-        r.path = &p;
-        for (const std::string& a : p.attrs) r.attrs.push_back(d.symbols.intern(a));
-        r.per_arm = p.root.kind == model::Term::Kind::self && !r.attrs.empty() && per_arm.count(r.attrs[0]) > 0;
-        switch (p.root.kind) {
-          case model::Term::Kind::self: r.root = self; break;
-          case model::Term::Kind::object: r.root = d.constants.object(p.root.object); break;
-          case model::Term::Kind::value: r.root = d.constants.intern(p.root.value); break;
-          case model::Term::Kind::variable:
-            if (auto it = names.find(p.root.variable); it != names.end()) r.root = it->second;
-            break;
-        }
-        return r;
-      };
-      for (const auto* block : {&k.conditions.subgoals, &k.conditions.preconditions}) {
-        for (const model::Condition& cond : *block) {
-          if (!reads_written(cond.lhs, written) && !reads_written(cond.rhs, written)) continue;  // physical: checked already
-          m.agent_conditions.push_back({&cond, rooted(cond.lhs), rooted(cond.rhs)});
-        }
-      }
-      for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
-        for (const model::Condition& e : *block) {
-          m.agent_effects.push_back({&e, rooted(e.lhs), rooted(e.rhs)});
-          const RootedPath& w = m.agent_effects.back().lhs;
-          if (e.lhs.root.kind == model::Term::Kind::self && w.attrs.size() == 1 && !w.per_arm) m.moves_agent = true;
-        }
+    }
+    for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
+      for (const model::Condition& e : *block) {
+        m.agent_effects.push_back({&e, rooted(e.lhs), rooted(e.rhs)});
+        const RootedPath& w = m.agent_effects.back().lhs;
+        if (e.lhs.root.kind == model::Term::Kind::self && w.attrs.size() == 1 && !w.per_arm) m.moves_agent = true;
       }
     }
   }
@@ -117,8 +104,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
     m.conditions = std::move(g.steps[i].conditions);
     m.effects = std::move(g.steps[i].effects);
     m.call = planner::call_text(d, plan, s);
-    std::vector<Term> args;
-    for (const Term& t : s.args) args.push_back(t.is_var() && t.id < plan.values.size() ? plan.values[t.id] : t);
+    const std::vector<Term> args = bound_args(plan, s);
     if (!args.empty() && !args[0].is_var()) m.patient = args[0].id;
     if (!s.primitive) continue;
     out.primitives.push_back(static_cast<int>(i));
