@@ -22,6 +22,29 @@ void note_value(diag::DiagnosticEngine::Builder& b, const model::Instance& i, co
          v == i.values.end() ? "unknown" : model::to_string(v->second));
 }
 
+// The steps `step` is part of, each where its parent calls it, up to the procedure's own line:
+// the problem's `perform`, or the problem whose goal the planner inserted the top step for.
+void note_chain(diag::DiagnosticEngine::Builder& b, const planner::Domain& d, const planner::Plan& p,
+                const model::Problem& problem, int step) {
+  auto text = [&](int s) {
+    const planner::PlanStep& st = p.steps[static_cast<std::size_t>(s)];
+    return fmt::format("{} = {}", st.name, planner::call_text(d, p, st));
+  };
+  int top = step;
+  // The parent chain is a tree's; the guard only bounds a malformed plan.
+  for (int guard = 0; p.steps[static_cast<std::size_t>(top)].parent >= 0 && guard < 100'000; ++guard) {
+    top = p.steps[static_cast<std::size_t>(top)].parent;
+    if (p.steps[static_cast<std::size_t>(top)].parent >= 0) b.note(diag::DiagId::note_called_from, codegen::origin(p, top), text(top));
+  }
+  const bool performed = problem.perform && p.steps[static_cast<std::size_t>(top)].reason < 0;
+  if (performed) {
+    b.note(diag::DiagId::note_step_from, problem.perform->where, text(top));
+  } else {
+    if (top != step) b.note(diag::DiagId::note_called_from, codegen::origin(p, top), text(top));
+    b.note(diag::DiagId::note_planned_for, problem.where, text(top), problem.name);
+  }
+}
+
 }  // namespace
 
 void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned) {
@@ -56,6 +79,7 @@ void report_rejection(diag::DiagnosticEngine& diags, const planner::Domain& doma
       b.note(diag::DiagId::note_other_step, codegen::origin(p, x.other),
              fmt::format("{} {}", other.name, planner::call_text(domain, p, other)));
     }
+    if (x.step >= 0) note_chain(b, domain, p, problem, x.step);
   }
 }
 
