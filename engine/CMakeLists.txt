@@ -44,7 +44,17 @@ add_library(aip
   planner/expansion.cpp
   planner/world.cpp
   planner/check.cpp
+  planner/observer.cpp
   planner/planner.cpp
+  planner/detail/bindings.cpp
+  planner/detail/partial_plan.cpp
+  planner/detail/library.cpp
+  planner/detail/flaws.cpp
+  planner/detail/open_conditions.cpp
+  planner/detail/threats.cpp
+  planner/detail/backjump.cpp
+  planner/detail/search.cpp
+  planner/detail/search_text.cpp
   translate/physical.cpp
   translate/translate.cpp
   codegen/registry.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "aip/planner/check.hpp"
+#include "aip/planner/observer.hpp"
 #include "aip/planner/world.hpp"
 
 namespace aip::planner {
@@ -17,6 +18,12 @@ struct PlannerLimits {
   std::uint64_t max_nodes = 200'000;     ///< refinements tried
   std::chrono::milliseconds timeout{0};  ///< wall clock; 0: none
   std::size_t max_steps = 5'000;         ///< steps of one partial plan
+};
+
+/// How to plan: the limits, and who watches the search (not owned; it must outlive the call).
+struct PlannerOptions {
+  PlannerLimits limits;
+  PlanObserver* observer = nullptr;
 };
 
 /// A step of a plan: a primitive or a higher-level task instance. Steps 0 and 1 are the
@@ -98,6 +105,9 @@ struct PlanResult {
   CheckResult check;      ///< the independent checker's verdict on the plan found
 };
 
+/// Plans `world`: a plan whose every condition is given and protected, checked independently;
+/// or, failing that, the nearest partial plan and why. Never prints.
+[[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerOptions& options);
 [[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits = {});
 
 /// A term as bound in the plan: the object or value, or the variable's name.

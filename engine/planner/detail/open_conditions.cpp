@@ -1,0 +1,198 @@
+// Open conditions: how many ways there are to give one, what they are (reuse of a step's
+// effect, an initial fact, insertion of an operator, or a binding), and establishing it by one.
+#include <algorithm>
+
+#include "aip/planner/detail/flaws.hpp"
+#include "aip/planner/relations.hpp"
+
+namespace aip::planner::detail {
+
+using relations::ends_before_end;
+using relations::ends_before_start;
+
+// How hard `o` is to achieve now: the number of effects already in the plan and of initial
+// facts that could give it; failing those, 1000 plus the number of operators that could be
+// inserted for it (a choice between insertions commits more than any reuse), or 1 if only
+// one operator can (forced). A condition nothing can give now, but that a side effect of some
+// action may write, is deferred: a step inserted for another reason may give it (pcb's push
+// needs its slot free, which only pulling the old board does, as a side effect). It is taken
+// up last. One that no action can write is a dead end: 0.
+std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
+  std::size_t n = 0;
+  const Literal& l = o.lit;
+  for (std::size_t s = plan_.steps().size(); s-- > 2 && n < cap;) {
+    for (const Effect& x : plan_.steps()[s].effects) n += step_gives(s, x, o) ? 1 : 0;
+  }
+  if (o.after.empty() && n < cap) {
+    if (const Library::Facts* facts = lib_.facts(l.fluent.attr)) {
+      for (const auto& [f, v] : *facts) {
+        if (fact_gives(f, v, l) && ++n >= cap) break;
+      }
+    }
+  }
+  if (n > 0) return n;
+  if (!lib_.may_be_written(l, plan_.bindings())) return 0;  // no action writes such a value: a dead end, taken at once
+  if (cap <= 1) return cap;                                 // an insertion at best: no better than what is found
+  if (!o.precondition) {
+    const Operator* last = nullptr;
+    bool capped = false;
+    lib_.visit_givers(l, plan_.bindings(), [&](const Operator* op, int) {
+      if (op == last) return true;  // another main effect of the same operator
+      last = op;
+      if (++n > 1 && cap <= 1000) capped = true;
+      return !capped;
+    });
+    if (capped) return cap;
+    if (n == 1) return 1;  // forced: one operator only, as committed as a single reuse
+    if (n > 0) return 1000 + n;
+  }
+  return deferred;
+}
+
+std::vector<Choice> Flaws::alternatives_open(std::size_t i) {
+  const Open& o = plan_.open()[i];
+  std::vector<Choice> out;
+  const Literal& l = o.lit;
+  if (l.binding) {
+    if (l.op == Op::eq) out.push_back(Choice{Choice::Kind::bind, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.value});
+    else if (l.op == Op::ne) out.push_back(Choice{Choice::Kind::separate, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.value});
+    else if (plan_.bindings().necessarily_satisfies(l.fluent.args[0], l.op, l.value)) {
+      out.push_back(Choice{Choice::Kind::bind, 0, -1, {}, 0, nullptr, 0, l.fluent.args[0], l.fluent.args[0]});
+    }
+    return out;
+  }
+  // Reuse: the newest steps first, which keeps the work on one object together.
+  for (std::size_t s = plan_.steps().size(); s-- > 2;) {
+    const PlanStep& p = plan_.steps()[s];
+    for (std::size_t k = 0; k < p.effects.size(); ++k) {
+      if (!step_gives(s, p.effects[k], o)) continue;
+      out.push_back(Choice{Choice::Kind::reuse, static_cast<int>(s), static_cast<int>(k), {}, 0, nullptr, 0, {}, {}});
+    }
+  }
+  if (o.after.empty()) {
+    if (const Library::Facts* facts = lib_.facts(l.fluent.attr)) {
+      for (const auto& [f, v] : *facts) {
+        if (!fact_gives(f, v, l)) continue;
+        out.push_back(Choice{Choice::Kind::initial, 0, -1, f, v, nullptr, 0, {}, {}});
+      }
+    }
+  }
+  if (o.precondition || loops(o.step, l)) return out;
+  // Insertions are listed only once every reuse has failed: listing them expands the library's
+  // operators for the attribute, which a plan that reuses never needs.
+  if (!out.empty()) {
+    out.push_back(Choice{Choice::Kind::insertions, 0, -1, {}, 0, nullptr, 0, {}, {}});
+    return out;
+  }
+  add_insertions(i, out);
+  return out;
+}
+
+void Flaws::add_insertions(std::size_t i, std::vector<Choice>& out) {
+  const Literal& l = plan_.open()[i].lit;
+  const Bindings& b = plan_.bindings();
+  // Insertion: the smallest operators first (a primitive before a task that contains it: the
+  // least commitment), and among equals the one whose main effects give the most open
+  // conditions.
+  std::vector<std::pair<std::pair<std::size_t, int>, Choice>> inserts;
+  lib_.visit_givers(l, b, [&](const Operator* op, int m) {
+    int gives = 0;
+    auto attr_of = [&](std::pair<int, int> at) {
+      return op->exp.nodes[static_cast<std::size_t>(at.first)].effects[static_cast<std::size_t>(at.second)].fluent.attr;
+    };
+    for (const std::pair<int, int>& main : op->mains) {  // the open conditions on each attribute it gives, once
+      const Symbol attr = attr_of(main);
+      if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return at < main && attr_of(at) == attr; })) {
+        continue;
+      }
+      for (std::size_t j : plan_.open_on(attr)) {
+        const Open& other = plan_.open()[j];
+        if (other.done || other.lit.binding || other.precondition) continue;
+        if (std::any_of(op->mains.begin(), op->mains.end(), [&](auto at) { return lib_.operator_gives(*op, at, other.lit, b); })) {
+          ++gives;
+        }
+      }
+    }
+    inserts.push_back({{op->exp.nodes.size(), -gives}, Choice{Choice::Kind::insert, 0, -1, {}, 0, op, m, {}, {}}});
+    return true;
+  });
+  std::stable_sort(inserts.begin(), inserts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (auto& [key, c] : inserts) out.push_back(c);
+}
+
+// The two kinds of establisher already there, tested alike by the alternatives and by their
+// count: an effect of step s in the plan, a fact of the initial state.
+bool Flaws::step_gives(std::size_t s, const Effect& x, const Open& o) const {
+  const Bindings& b = plan_.bindings();
+  return b.possibly_same(x.fluent, o.lit.fluent) && b.possibly_satisfies(x.value, o.lit.op, o.lit.value) &&
+         can_precede(static_cast<int>(s), o);
+}
+
+bool Flaws::fact_gives(const Fluent& f, ConstId v, const Literal& l) const {
+  const Bindings& b = plan_.bindings();
+  return b.possibly_same(f, l.fluent) && b.possibly_satisfies(Term::constant(v), l.op, l.value);
+}
+
+bool Flaws::can_precede(int p, const Open& o) const {
+  if (p == o.step || (plan_.rel(p, o.step) & ends_before_start).is_empty()) return false;
+  return std::all_of(o.after.begin(), o.after.end(),
+                     [&](int t) { return t != p && !(plan_.rel(t, p) & ends_before_end).is_empty(); });
+}
+
+// True if achieving `l` for `step` by a new step would repeat a condition that a step the
+// chain of reasons leads back to was inserted for: a backward search going round in a loop.
+bool Flaws::loops(int step, const Literal& l) const {
+  const Bindings& b = plan_.bindings();
+  for (int s = step, guard = 0; s >= 2 && guard < 10'000; ++guard) {
+    int top = s;
+    while (plan_.step(top).parent >= 0) top = plan_.step(top).parent;
+    const int reason = plan_.step(top).reason;
+    if (reason < 0 || static_cast<std::size_t>(reason) >= plan_.links().size()) return false;
+    const CausalLink& k = plan_.link(reason);
+    if (k.condition.op == l.op && b.necessarily_same(k.condition.fluent, l.fluent) &&
+        b.resolve(k.condition.value) == b.resolve(l.value)) {
+      return true;
+    }
+    s = k.consumer;
+  }
+  return false;
+}
+
+bool Flaws::apply_open(std::size_t i, const Choice& c) {
+  Open o = plan_.open()[i];
+  plan_.set_open_done(i);
+  Bindings& b = plan_.bindings();
+  std::vector<temporal::Edge> changed;
+  // The producer's effect gives the condition: the same fluent, a satisfying value, and the
+  // producer ends before the consumer starts (and after every white knight's clobberer).
+  auto establish = [&](int producer, int effect) {
+    const Effect x = plan_.step(producer).effects[static_cast<std::size_t>(effect)];
+    if (!b.unify_fluents(x.fluent, o.lit.fluent) || !b.establish_value(x.value, o.lit.op, o.lit.value)) return false;
+    plan_.constrain(producer, o.step, ends_before_start, changed);
+    for (int t : o.after) plan_.constrain(t, producer, ends_before_end, changed);
+    if (!plan_.propagate(changed)) return false;
+    plan_.add_link(producer, effect, o.step, o.lit, !o.after.empty());
+    return true;
+  };
+  switch (c.kind) {
+    case Choice::Kind::bind: return b.unify(c.a, c.b);
+    case Choice::Kind::separate: return b.keep_apart(c.a, c.b);
+    case Choice::Kind::reuse: return establish(c.producer, c.effect);
+    case Choice::Kind::initial: {
+      if (!b.unify_fluents(c.fact, o.lit.fluent) || !b.establish_value(Term::constant(c.fact_value), o.lit.op, o.lit.value)) {
+        return false;
+      }
+      plan_.add_link(init_step, -1, o.step, o.lit);
+      return true;
+    }
+    case Choice::Kind::insert: {
+      const int first = plan_.add_expansion(c.op->exp, static_cast<int>(plan_.links().size()), max_steps_, changed);
+      if (first < 0) return false;
+      const auto [node, eff] = c.op->mains[static_cast<std::size_t>(c.op_main)];
+      return establish(first + node, eff);
+    }
+    default: return false;
+  }
+}
+
+}  // namespace aip::planner::detail

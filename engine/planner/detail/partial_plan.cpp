@@ -1,0 +1,213 @@
+// The partial plan: its growth by expansions and links, its agenda, its network, and the
+// journal that undoes all of it.
+#include "aip/planner/detail/partial_plan.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "aip/planner/relations.hpp"
+
+namespace aip::planner::detail {
+
+using relations::ends_before_start;
+
+namespace {
+
+bool writes_common_attribute(const PlanStep& a, const PlanStep& b) {
+  return std::any_of(a.effects.begin(), a.effects.end(), [&](const Effect& x) {
+    return std::any_of(b.effects.begin(), b.effects.end(), [&](const Effect& y) { return x.fluent.attr == y.fluent.attr; });
+  });
+}
+
+PlanStep boundary(std::string name) {
+  PlanStep s;
+  s.name = std::move(name);
+  return s;
+}
+
+}  // namespace
+
+void PartialPlan::start(const World& w) {
+  bindings_.reset(w.vars);
+  steps_.push_back(boundary("init"));
+  steps_.push_back(boundary("goal"));
+  net_.add_node("init");
+  net_.add_node("goal");
+  net_.set(init_step, goal_step, ends_before_start);
+  for (const Literal& g : w.goals) {
+    steps_[goal_step].subgoals.push_back(g);
+    add_open(goal_step, g, false);
+  }
+}
+
+int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_steps, std::vector<temporal::Edge>& changed) {
+  if (steps_.size() + e.nodes.size() > max_steps) return -1;
+  std::vector<Term> map(e.vars.vars.size());
+  for (std::size_t v = 0; v < e.vars.vars.size(); ++v) map[v] = Term::var(bindings_.fresh(e.vars.vars[v]));
+  auto tr = [&](Term t) { return t.is_var() ? map[t.id] : t; };
+  auto tr_fluent = [&](Fluent f) {
+    for (Term& t : f.args) t = tr(t);
+    return f;
+  };
+  const int first = static_cast<int>(steps_.size());
+  for (const ExpansionNode& n : e.nodes) {
+    PlanStep s;
+    const std::string base = n.task ? n.task->name : n.primitive->name;
+    // Numbered by how many steps of that name the plan has, so that names do not depend on
+    // the branches the search tried and undid.
+    const auto same = std::count_if(steps_.begin(), steps_.end(), [&](const PlanStep& x) {
+      return (x.task == n.task && x.primitive == n.primitive);
+    });
+    s.name = fmt::format("{}-{}", base, same + 1);
+    s.primitive = n.primitive;
+    s.task = n.task;
+    s.parent = n.parent >= 0 ? first + n.parent : -1;
+    s.label = n.label.substr(n.label.rfind('.') == std::string::npos ? 0 : n.label.rfind('.') + 1);
+    for (const Term& t : n.args) s.args.push_back(tr(t));
+    for (Literal l : n.subgoals) {
+      l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
+      s.subgoals.push_back(l);
+    }
+    for (Literal l : n.preconditions) {
+      l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
+      s.preconditions.push_back(l);
+    }
+    for (Effect x : n.effects) {
+      x.fluent = tr_fluent(x.fluent), x.value = tr(x.value);
+      s.effects.push_back(x);
+    }
+    if (n.parent < 0) s.reason = reason;
+    steps_.push_back(std::move(s));
+    net_.add_node(steps_.back().name);
+  }
+  // The expansion's own network is closed, and the new steps are related to the old ones only
+  // through the initial state and the goal, which every step lies between: the union is
+  // closed too, so only the edges to those two need propagating (propagating all of the
+  // hierarchy's pairs would cost the cube of its size for nothing).
+  std::vector<temporal::Edge> internal;
+  for (std::size_t a = 0; a < e.nodes.size(); ++a) {
+    const int sa = first + static_cast<int>(a);
+    constrain(init_step, sa, ends_before_start, changed);
+    constrain(sa, goal_step, ends_before_start, changed);
+    for (std::size_t b = a + 1; b < e.nodes.size(); ++b) {
+      constrain(sa, first + static_cast<int>(b), e.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)),
+                internal);
+    }
+  }
+  for (std::size_t a = 0; a < e.nodes.size(); ++a) {
+    const int s = first + static_cast<int>(a);
+    for (const Literal& l : steps_[static_cast<std::size_t>(s)].preconditions) add_open(s, l, true);
+    for (const Literal& l : steps_[static_cast<std::size_t>(s)].subgoals) add_open(s, l, false);
+  }
+  // New steps may threaten every link there is.
+  for (std::size_t s = static_cast<std::size_t>(first); s < steps_.size(); ++s) {
+    if (steps_[s].effects.empty()) continue;
+    for (std::size_t k = 0; k < links_.size(); ++k) threats_.push_back({static_cast<int>(k), static_cast<int>(s), false});
+    // ... and clash with every step before it that writes one of the same attributes.
+    for (std::size_t t = 2; t < s; ++t) {
+      if (writes_common_attribute(steps_[t], steps_[s])) clashes_.push_back({static_cast<int>(t), static_cast<int>(s), false});
+    }
+  }
+  return first;
+}
+
+int PartialPlan::add_link(int producer, int effect, int consumer, const Literal& l, bool rescue) {
+  links_.push_back(CausalLink{producer, effect, consumer, l, true, rescue});
+  const int k = static_cast<int>(links_.size() - 1);
+  for (std::size_t s = 2; s < steps_.size(); ++s) {
+    if (!steps_[s].effects.empty()) threats_.push_back({k, static_cast<int>(s), false});
+  }
+  return k;
+}
+
+void PartialPlan::add_open(int step, const Literal& l, bool precondition, std::vector<int> after) {
+  open_by_attr_[l.fluent.attr].push_back(open_.size());
+  open_.push_back(Open{step, l, precondition, std::move(after), false});
+}
+
+const std::vector<std::size_t>& PartialPlan::open_on(Symbol attr) const {
+  static const std::vector<std::size_t> none;
+  auto it = open_by_attr_.find(attr);
+  return it == open_by_attr_.end() ? none : it->second;
+}
+
+void PartialPlan::set_open_done(std::size_t i) {
+  journal_.push_back({Undo::open_done, static_cast<std::uint32_t>(i), open_[i].done});
+  open_[i].done = true;
+}
+
+void PartialPlan::set_threat_done(std::size_t i) {
+  journal_.push_back({Undo::threat_done, static_cast<std::uint32_t>(i), threats_[i].done});
+  threats_[i].done = true;
+}
+
+void PartialPlan::set_clash_done(std::size_t i) {
+  journal_.push_back({Undo::clash_done, static_cast<std::uint32_t>(i), clashes_[i].done});
+  clashes_[i].done = true;
+}
+
+void PartialPlan::deactivate_link(int k) {
+  journal_.push_back({Undo::link_active, static_cast<std::uint32_t>(k), true});
+  links_[static_cast<std::size_t>(k)].active = false;
+}
+
+void PartialPlan::constrain(int a, int b, temporal::Relation r, std::vector<temporal::Edge>& changed) {
+  const auto i = static_cast<temporal::NodeId>(a), j = static_cast<temporal::NodeId>(b);
+  const temporal::Relation now = net_.get(i, j) & r;
+  if (now == net_.get(i, j)) return;
+  trail_.record(i, j, net_.get(i, j));
+  net_.set(i, j, now);
+  changed.emplace_back(i, j);
+}
+
+bool PartialPlan::propagate(const std::vector<temporal::Edge>& changed) {
+  if (changed.empty()) return true;
+  return pc_.propagate(net_, changed, &trail_).consistent;
+}
+
+PartialPlan::Mark PartialPlan::mark() const {
+  return {bindings_.mark(),     journal_.size(),       steps_.size(), links_.size(),
+          open_.size(),         threats_.size(),       clashes_.size(), resolutions_.size(),
+          interferences_.size(), net_.size(),          trail_.mark()};
+}
+
+void PartialPlan::rollback(const Mark& m) {
+  while (journal_.size() > m.journal) {
+    const Entry& e = journal_.back();
+    switch (e.kind) {
+      case Undo::open_done: open_[e.index].done = e.old; break;
+      case Undo::link_active: links_[e.index].active = e.old; break;
+      case Undo::threat_done: threats_[e.index].done = e.old; break;
+      case Undo::clash_done: clashes_[e.index].done = e.old; break;
+    }
+    journal_.pop_back();
+  }
+  bindings_.rollback(m.bindings);
+  steps_.resize(m.steps);
+  links_.resize(m.links);
+  for (auto& [attr, list] : open_by_attr_) {
+    while (!list.empty() && list.back() >= m.open) list.pop_back();
+  }
+  open_.resize(m.open);
+  threats_.resize(m.threats);
+  clashes_.resize(m.clashes);
+  resolutions_.resize(m.resolutions);
+  interferences_.resize(m.interferences);
+  trail_.undo_to(net_, m.trail);
+  net_.truncate(m.nodes);
+}
+
+Plan PartialPlan::snapshot() const {
+  Plan p;
+  p.steps = steps_;
+  p.links = links_;
+  p.resolutions = resolutions_;
+  p.interferences = interferences_;
+  p.network = net_;
+  p.vars = bindings_.vars();
+  for (VarId v = 0; v < p.vars.vars.size(); ++v) p.values.push_back(bindings_.resolve(Term::var(v)));
+  return p;
+}
+
+}  // namespace aip::planner::detail

@@ -1,0 +1,120 @@
+// Internal to the planner, not part of the public API: the partial plan the search refines in
+// place (steps, causal links, the agenda of open conditions, threats and clashes, the
+// resolutions made, the temporal network and the bindings), with the journal that takes it
+// back to a mark.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "aip/planner/detail/bindings.hpp"
+#include "aip/planner/planner.hpp"
+#include "aip/temporal/path_consistency.hpp"
+
+namespace aip::planner::detail {
+
+inline constexpr int init_step = 0;
+inline constexpr int goal_step = 1;
+
+/// A condition of a step still to be given by a causal link.
+struct Open {
+  int step = 0;
+  Literal lit;
+  bool precondition = false;  ///< establish by reuse only
+  std::vector<int> after;     ///< its establisher must end after each of these (white knights)
+  bool done = false;
+};
+
+/// Step `step` may defeat link `link`.
+struct Threat {
+  int link = 0;
+  int step = 0;
+  bool done = false;
+};
+
+/// Steps a < b that both write some attribute: they may clash if they can end together.
+struct Clash {
+  int a = 0, b = 0;
+  bool done = false;
+};
+
+class PartialPlan {
+ public:
+  /// Where the plan stood: the sizes of its lists and journals.
+  struct Mark {
+    Bindings::Mark bindings;
+    std::size_t journal, steps, links, open, threats, clashes, resolutions, interferences, nodes, trail;
+  };
+
+  explicit PartialPlan(const Domain& d) : bindings_(d) {}
+
+  /// The initial state and the goal, ordered, with the goal's conditions open.
+  void start(const World& w);
+
+  /// Adds the expansion's nodes as steps (the root under none, as given for `reason`), their
+  /// network, and their conditions to the agenda; each new step may threaten every link and
+  /// clash with the older steps writing an attribute it writes. Returns the step of the
+  /// expansion's root, or -1 if the plan would exceed `max_steps`.
+  int add_expansion(const Expansion& e, int reason, std::size_t max_steps, std::vector<temporal::Edge>& changed);
+  /// A causal link, and its threats from every step with effects.
+  int add_link(int producer, int effect, int consumer, const Literal& l, bool rescue = false);
+  void add_open(int step, const Literal& l, bool precondition, std::vector<int> after = {});
+
+  void set_open_done(std::size_t i);
+  void set_threat_done(std::size_t i);
+  void set_clash_done(std::size_t i);
+  /// The link no longer gives its condition (a white knight gives it again).
+  void deactivate_link(int k);
+  void add_resolution(const Resolution& r) { resolutions_.push_back(r); }
+  void add_interference(const Interference& r) { interferences_.push_back(r); }
+
+  [[nodiscard]] temporal::Relation rel(int a, int b) const {
+    return net_.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b));
+  }
+  /// Narrows the relation of a to b by `r`, recording the pair in `changed` if it changed.
+  void constrain(int a, int b, temporal::Relation r, std::vector<temporal::Edge>& changed);
+  /// Path consistency from the changed pairs; false if the network became inconsistent.
+  bool propagate(const std::vector<temporal::Edge>& changed);
+
+  [[nodiscard]] Bindings& bindings() { return bindings_; }
+  [[nodiscard]] const Bindings& bindings() const { return bindings_; }
+  [[nodiscard]] const std::vector<PlanStep>& steps() const { return steps_; }
+  [[nodiscard]] const PlanStep& step(int s) const { return steps_[static_cast<std::size_t>(s)]; }
+  [[nodiscard]] const std::vector<CausalLink>& links() const { return links_; }
+  [[nodiscard]] const CausalLink& link(int k) const { return links_[static_cast<std::size_t>(k)]; }
+  [[nodiscard]] const std::vector<Open>& open() const { return open_; }
+  /// The open conditions (done or not) on an attribute, as indices into open().
+  [[nodiscard]] const std::vector<std::size_t>& open_on(Symbol attr) const;
+  [[nodiscard]] const std::vector<Threat>& threats() const { return threats_; }
+  [[nodiscard]] const std::vector<Clash>& clashes() const { return clashes_; }
+
+  [[nodiscard]] Mark mark() const;
+  void rollback(const Mark& m);
+
+  /// The plan as it stands, every variable resolved in `values`.
+  [[nodiscard]] Plan snapshot() const;
+
+ private:
+  enum class Undo : std::uint8_t { open_done, link_active, threat_done, clash_done };
+  struct Entry {
+    Undo kind;
+    std::uint32_t index;
+    bool old = false;
+  };
+
+  Bindings bindings_;
+  std::vector<PlanStep> steps_;
+  std::vector<CausalLink> links_;
+  std::vector<Open> open_;
+  std::map<Symbol, std::vector<std::size_t>> open_by_attr_;  ///< indices into open_, by attribute
+  std::vector<Threat> threats_;
+  std::vector<Clash> clashes_;
+  std::vector<Interference> interferences_;
+  std::vector<Resolution> resolutions_;
+  temporal::Network net_;
+  temporal::Trail trail_;
+  temporal::PathConsistency pc_;
+  std::vector<Entry> journal_;
+};
+
+}  // namespace aip::planner::detail

@@ -1,0 +1,218 @@
+// The search loop: depth first over the alternatives of the flaw selected at each partial
+// plan, with conflict-directed backjumping, within the limits, down to a plan with no flaw
+// left that grounds and passes the checker.
+#include "aip/planner/detail/search.hpp"
+
+#include <fmt/format.h>
+
+namespace aip::planner::detail {
+
+PlanResult Search::run() {
+  const auto start = std::chrono::steady_clock::now();
+  deadline_ = start + limits_.timeout;
+  PlanResult out;
+  plan_.start(w_);
+  if (w_.perform) perform_ok_ = insert_perform(*w_.perform);
+  out.status = search(out);
+  out.stats = stats_;
+  if (out.status != PlanResult::Status::found) {
+    out.open_conditions = best_open_;
+    out.open = best_open_.size();
+  }
+  out.stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+bool Search::insert_perform(const model::Subtask& call) {
+  std::vector<std::optional<ConstId>> args;
+  for (const model::Path& a : call.args) {
+    if (a.attrs.empty() && a.root.kind == model::Term::Kind::object) args.emplace_back(d_.constants.object(a.root.object));
+    else if (a.attrs.empty() && a.root.kind == model::Term::Kind::value) args.emplace_back(d_.constants.intern(a.root.value));
+    else args.emplace_back(std::nullopt);
+  }
+  // Its nodes are copied into the plan: nothing refers to the expansion afterwards.
+  const Expansion exp = call.task ? expand(d_, *call.task, args) : expand_primitive(d_, *call.primitive, args);
+  if (!exp.error.empty()) {
+    perform_failure_ = exp.error;
+    return false;
+  }
+  std::vector<temporal::Edge> changed;
+  if (plan_.add_expansion(exp, -1, limits_.max_steps, changed) < 0 || !plan_.propagate(changed)) {
+    perform_failure_ = fmt::format("the task to perform, {}, cannot be placed in the plan",
+                                   call.task ? call.task->name : call.primitive->name);
+    return false;
+  }
+  return true;
+}
+
+bool Search::out_of_limits(std::string& why) {
+  if (stats_.nodes >= limits_.max_nodes) {
+    why = fmt::format("the search-node limit ({}) was reached", limits_.max_nodes);
+    return true;
+  }
+  if (limits_.timeout.count() > 0 && (stats_.nodes & 0x3FU) == 0 && std::chrono::steady_clock::now() >= deadline_) {
+    why = fmt::format("the time limit ({} ms) was reached", limits_.timeout.count());
+    return true;
+  }
+  return false;
+}
+
+PlanResult::Status Search::search(PlanResult& out) {
+  if (!perform_ok_) {
+    out.failure = perform_failure_;
+    out.plan = plan_.snapshot();
+    return PlanResult::Status::no_plan;
+  }
+  std::vector<Frame> stack;
+  std::size_t best_depth = 0;
+  // Backjumping (conflict-directed): a failure explained by some frames goes back to the
+  // deepest of them, handing it the rest of the explanation; the frames in between are
+  // skipped, since no choice of theirs could help. An unexplained failure blames every frame
+  // below, which is chronological backtracking.
+  auto fail_with = [&](Conflicts c) {
+    const std::optional<std::size_t> h = c.deepest();
+    const std::size_t to = h ? *h + 1 : 0;
+    stats_.backtracks += stack.size() - to;
+    stack.resize(to);
+    if (!h) return;
+    c.remove(*h);
+    stack.back().conflicts.merge(c);
+  };
+  auto report_backtrack = [&](std::size_t from) {
+    if (observer_ && stack.size() < from) observer_->backtrack(from, stack.size());
+  };
+  while (true) {
+    std::string why;
+    if (out_of_limits(why)) {
+      out.limit = why;
+      if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(flaws_.select(), false);
+      out.plan = best_;
+      out.failure = nearest_failure_;
+      return PlanResult::Status::limit;
+    }
+    Flaw f = flaws_.select();
+    bool descend = true;
+    if (f.kind == Flaw::Kind::none) {
+      if (finish(out)) return PlanResult::Status::found;
+      descend = false;  // not groundable or not executable: try other choices
+    }
+    if (!descend && !stack.empty()) stack.back().conflicts.add_all_below(stack.size() - 1);
+    if (descend) {
+      Frame fr{plan_.mark(), f, flaws_.alternatives(f), 0, {}};
+      if (fr.choices.empty()) {
+        if (observer_) report_dead_end(f, stack.size() + 1);
+        // The nearest partial plan is the deepest dead end. It is copied only there: a copy at
+        // every deeper node would cost as much as the search.
+        if (stack.size() + 1 > best_depth) {
+          best_depth = stack.size() + 1;
+          remember_nearest(f);
+        }
+        std::optional<Conflicts> why_not =
+            f.kind == Flaw::Kind::open ? explain_dead_end(stack, plan_, library_, f.index) : std::nullopt;
+        if (!why_not) {
+          why_not.emplace();
+          why_not->add_all_below(stack.size());
+        }
+        const std::size_t from = stack.size();
+        fail_with(std::move(*why_not));
+        report_backtrack(from);
+      } else {
+        stack.push_back(std::move(fr));
+      }
+    }
+    // Take the next choice of the newest frame with one left.
+    bool applied = false;
+    while (!stack.empty() && !applied) {
+      Frame& top = stack.back();
+      plan_.rollback(top.mark);
+      if (top.next == top.choices.size()) {
+        // Its alternatives were those the plan above it allowed: another choice there may
+        // allow more, or not raise this flaw at all. So an exhausted frame blames every frame
+        // below; only the frames between a dead end and its explanation are skipped.
+        const std::size_t from = stack.size();
+        Conflicts c = std::move(top.conflicts);
+        c.add_all_below(stack.size() - 1);
+        stack.pop_back();
+        ++stats_.backtracks;
+        fail_with(std::move(c));
+        report_backtrack(from);
+        continue;
+      }
+      if (top.choices[top.next].kind == Choice::Kind::insertions) {
+        top.choices.erase(top.choices.begin() + static_cast<std::ptrdiff_t>(top.next));
+        flaws_.add_insertions(top.flaw.index, top.choices);
+        continue;
+      }
+      const Choice& c = top.choices[top.next++];
+      ++stats_.nodes;
+      Refinement r;
+      if (observer_) {
+        // Described as the plan stands before the choice is applied.
+        r = Refinement{stack.size(), top.next, top.choices.size(), kind_of(top.flaw),
+                       flaw_text(top.flaw, plan_.snapshot()), choice_text(c), false};
+      }
+      applied = flaws_.apply(top.flaw, c);
+      if (observer_) {
+        r.applied = applied;
+        observer_->refinement(r);
+      }
+      if (!applied) {
+        plan_.rollback(top.mark);
+        top.conflicts.add_all_below(stack.size() - 1);
+      }
+    }
+    if (!applied) {
+      out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
+      out.failure = nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_;
+      return PlanResult::Status::no_plan;
+    }
+  }
+}
+
+bool Search::finish(PlanResult& out) {
+  Bindings& b = plan_.bindings();
+  const PartialPlan::Mark m = plan_.mark();
+  const std::size_t vars = b.vars().vars.size();
+  std::vector<Term> classes;
+  for (VarId v = 0; v < vars; ++v) classes.push_back(b.resolve(Term::var(v)));
+  std::vector<std::pair<Term, Term>> distinct;
+  for (const auto& [x, y] : b.separations()) {
+    const Term rx = b.resolve(x), ry = b.resolve(y);
+    if (rx.is_var() || ry.is_var()) distinct.emplace_back(rx, ry);
+  }
+  for (VarId v = 0; v < vars; ++v) {
+    Term r = b.resolve(Term::var(v));
+    if (!r.is_var()) continue;
+    bool bound = false;
+    for (const model::Instance* x : w_.objects) {
+      if (b.restriction(r.id) && !x->has(b.restriction(r.id))) continue;
+      const Bindings::Mark before = b.mark();
+      if (b.unify(r, Term::constant(d_.constants.object(x)))) {
+        bound = true;
+        break;
+      }
+      b.rollback(before);
+    }
+    if (!bound) {
+      plan_.rollback(m);
+      if (nearest_failure_.empty()) nearest_failure_ = fmt::format("nothing can be {}", b.vars().vars[v].name);
+      return false;
+    }
+  }
+  Plan p = plan_.snapshot();
+  std::vector<GroundCondition> goals;
+  GroundPlan g = ground(d_, p, &goals);
+  CheckResult c = check_plan(d_, w_.initial, g, goals);
+  if (!c.ok) {
+    plan_.rollback(m);
+    if (nearest_failure_.empty()) nearest_failure_ = "a complete plan failed the check: " + c.failure;
+    return false;
+  }
+  p.classes = std::move(classes);
+  p.distinct = std::move(distinct);
+  out.plan = std::move(p);
+  out.check = c;
+  return true;
+}
+
+}  // namespace aip::planner::detail

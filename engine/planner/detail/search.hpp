@@ -1,0 +1,60 @@
+// Internal to the planner, not part of the public API: the search loop of make_plan. It
+// refines one partial plan in place, depth first over the flaws' alternatives within the
+// limits, backjumps over choices that cannot help, keeps the nearest partial plan for a
+// failure's report, and grounds and checks a plan with no flaw left.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "aip/planner/detail/backjump.hpp"
+
+namespace aip::planner::detail {
+
+class Search {
+ public:
+  Search(Domain& d, const World& w, const PlannerOptions& options)
+      : d_(d), w_(w), limits_(options.limits), observer_(options.observer), plan_(d), library_(d, w),
+        flaws_(plan_, library_, options.limits.max_steps) {}
+
+  PlanResult run();
+
+ private:
+  bool insert_perform(const model::Subtask& call);
+  PlanResult::Status search(PlanResult& out);
+  bool out_of_limits(std::string& why);
+  /// Keeps the plan as it stands as the nearest partial plan: `f` is the flaw it is stuck on
+  /// (a dead end), or the one it would have worked on next (a limit stopped the search).
+  void remember_nearest(const Flaw& f, bool dead_end = true);
+  /// Grounds the remaining variables (each to the first object its class allows) and has the
+  /// checker execute the plan; false if either fails.
+  bool finish(PlanResult& out);
+
+  // What the observer and the failure report say (search_text.cpp).
+  [[nodiscard]] std::string describe(const Open& o, const Plan& p) const;
+  [[nodiscard]] std::string clash_text(const Clash& c, const Plan& p) const;
+  [[nodiscard]] std::string flaw_text(const Flaw& f, const Plan& p) const;
+  [[nodiscard]] std::string choice_text(const Choice& c) const;
+  void report_dead_end(const Flaw& f, std::size_t depth) const;
+
+  Domain& d_;
+  const World& w_;
+  PlannerLimits limits_;
+  PlanObserver* observer_;
+  std::chrono::steady_clock::time_point deadline_;
+  PlanStats stats_;
+
+  PartialPlan plan_;
+  Library library_;
+  Flaws flaws_;
+
+  bool perform_ok_ = true;
+  std::string perform_failure_;
+  // The nearest partial plan, its open conditions and what it is stuck on.
+  Plan best_;
+  std::vector<std::string> best_open_;
+  std::string nearest_failure_;
+};
+
+}  // namespace aip::planner::detail
