@@ -143,6 +143,7 @@ class Expander {
     if (item.call) {
       n.task = item.call->task;
       n.primitive = item.call->primitive;
+      n.subtask = item.call;
     }
     out_.nodes.push_back(std::move(n));
     const int id = static_cast<int>(out_.nodes.size() - 1);

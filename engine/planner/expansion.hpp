@@ -57,6 +57,7 @@ struct ExpansionNode {
   int parent = -1;
   const model::Task* task = nullptr;            ///< a higher-level task, or
   const model::Primitive* primitive = nullptr;  ///< a primitive (a leaf)
+  const model::Subtask* subtask = nullptr;      ///< the subtask of the parent it instantiates; null for the root
   std::vector<Term> args;
   std::vector<Literal> subgoals;       ///< may be achieved by inserting steps
   std::vector<Literal> preconditions;  ///< must hold already: never subgoaled

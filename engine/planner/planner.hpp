@@ -34,6 +34,10 @@ struct PlanStep {
   const model::Task* task = nullptr;
   int parent = -1;    ///< the higher-level step it is a subtask of, or -1
   std::string label;  ///< its subtask label in the parent task
+  /// The subtask of the parent's task this step instantiates (its `label`, its line in the
+  /// sources). Null for a step with no parent: the initial state and the goal, a step
+  /// inserted for a condition and the problem's `perform`.
+  const model::Subtask* subtask = nullptr;
   std::vector<Term> args;
   std::vector<Literal> subgoals, preconditions;
   std::vector<Effect> effects;

@@ -64,6 +64,7 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     s.task = n.task;
     s.parent = n.parent >= 0 ? first + n.parent : -1;
     s.label = n.label.substr(n.label.rfind('.') == std::string::npos ? 0 : n.label.rfind('.') + 1);
+    s.subtask = n.subtask;
     for (const Term& t : n.args) s.args.push_back(tr(t));
     for (Literal l : n.subgoals) {
       l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
