@@ -83,7 +83,7 @@ class Expander {
       for (const std::string& v : variables_of(c)) {
         if (!names.count(v)) names[v] = Term::var(out_.vars.fresh(v));
       }
-      condition(c, names, Term{}, "", out);
+      condition(c, names, Term{}, out);
     }
     return out;
   }
@@ -176,8 +176,8 @@ class Expander {
     out_.nodes[static_cast<std::size_t>(id)].task = &t;
     const Term none;
     std::vector<Literal> subgoals, preconditions;
-    for (const model::Condition& c : t.conditions.subgoals) condition(c, names, none, item.label, subgoals);
-    for (const model::Condition& c : t.conditions.preconditions) condition(c, names, none, item.label, preconditions);
+    for (const model::Condition& c : t.conditions.subgoals) condition(c, names, none, subgoals);
+    for (const model::Condition& c : t.conditions.preconditions) condition(c, names, none, preconditions);
     ExpansionNode& node = out_.nodes[static_cast<std::size_t>(id)];
     node.subgoals = std::move(subgoals);
     node.preconditions = std::move(preconditions);
@@ -188,7 +188,7 @@ class Expander {
     for (const model::Subtask& s : t.subtasks) {
       WorkItem child{&s, id, scoped(item.label, s.label), {}};
       std::vector<Literal>& reads = reads_by_label_[child.label];
-      for (const model::Path& a : s.args) child.args.push_back(value_of(a, names, none, child.label, reads, nullptr));
+      for (const model::Path& a : s.args) child.args.push_back(value_of(a, names, none, reads, nullptr, a.where));
       children.push_back(std::move(child));
     }
     return children;
@@ -221,10 +221,10 @@ class Expander {
         }
         std::vector<Literal> subgoals, preconditions;
         std::vector<Effect> effects;
-        for (const model::Condition& x : k.conditions.subgoals) condition(x, names, patient, local, subgoals);
-        for (const model::Condition& x : k.conditions.preconditions) condition(x, names, patient, local, preconditions);
-        for (const model::Condition& x : k.conditions.main_effects) effect(x, names, patient, local, true, effects, preconditions);
-        for (const model::Condition& x : k.conditions.side_effects) effect(x, names, patient, local, false, effects, preconditions);
+        for (const model::Condition& x : k.conditions.subgoals) condition(x, names, patient, subgoals);
+        for (const model::Condition& x : k.conditions.preconditions) condition(x, names, patient, preconditions);
+        for (const model::Condition& x : k.conditions.main_effects) effect(x, names, patient, true, effects, preconditions);
+        for (const model::Condition& x : k.conditions.side_effects) effect(x, names, patient, false, effects, preconditions);
         ExpansionNode& again = out_.nodes[static_cast<std::size_t>(id)];
         for (Literal& l : subgoals) add_unique(again.subgoals, std::move(l));
         for (Literal& l : preconditions) add_unique(again.preconditions, std::move(l));
@@ -276,9 +276,9 @@ class Expander {
   }
 
   // The term that holds the value of `p`: reading `a.b.c` reads a.b into a fresh variable,
-  // then its c into another.
-  Term value_of(const model::Path& p, const Names& names, const Term& self, const std::string& /*label*/,
-                std::vector<Literal>& reads, const model::Condition* origin) {
+  // then its c into another. The reads are of `origin`, written at `where`.
+  Term value_of(const model::Path& p, const Names& names, const Term& self, std::vector<Literal>& reads,
+                const model::Condition* origin, const diag::SourceRange& where) {
     Term t = root_term(p.root, names, self);
     for (const std::string& attr : p.attrs) {
       // Named by what it reads, in the terms of this expansion: `Bin?.coordinates`.
@@ -286,42 +286,41 @@ class Expander {
       if (shown.size() > 2 && shown.front() == '(') shown = shown.substr(1, shown.size() - 2);
       Term v = Term::var(out_.vars.fresh(shown + "." + attr));
       out_.vars.vars[v.id].derived = true;
-      reads.push_back(Literal{Fluent{d_.symbols.intern(attr), {t}}, Op::eq, v, false, origin});
+      reads.push_back(Literal{Fluent{d_.symbols.intern(attr), {t}}, Op::eq, v, false, origin, where});
       t = v;
     }
     return t;
   }
 
   // The fluent `p` names: every attribute but the last is read.
-  Fluent fluent_of(const model::Path& p, const Names& names, const Term& self, const std::string& label,
-                   std::vector<Literal>& reads, const model::Condition* origin) {
+  Fluent fluent_of(const model::Path& p, const Names& names, const Term& self, std::vector<Literal>& reads,
+                   const model::Condition& origin) {
     model::Path prefix{p.root, {p.attrs.begin(), p.attrs.end() - 1}, p.where};
-    Term arg = value_of(prefix, names, self, label, reads, origin);
+    Term arg = value_of(prefix, names, self, reads, &origin, origin.where);
     return Fluent{d_.symbols.intern(p.attrs.back()), {arg}};
   }
 
-  void condition(const model::Condition& c, const Names& names, const Term& self, const std::string& label,
-                 std::vector<Literal>& into) {
+  void condition(const model::Condition& c, const Names& names, const Term& self, std::vector<Literal>& into) {
     std::vector<Literal> reads;
     if (c.lhs.attrs.empty()) {  // `X? = board-7`: a constraint on bindings
-      Term a = value_of(c.lhs, names, self, label, reads, &c);
-      Term b = value_of(c.rhs, names, self, label, reads, &c);
+      Term a = value_of(c.lhs, names, self, reads, &c, c.where);
+      Term b = value_of(c.rhs, names, self, reads, &c, c.where);
       for (Literal& l : reads) add_unique(into, std::move(l));
-      add_unique(into, Literal{Fluent{0, {a}}, c.op, b, true, &c});
+      add_unique(into, Literal{Fluent{0, {a}}, c.op, b, true, &c, c.where});
       return;
     }
-    Fluent f = fluent_of(c.lhs, names, self, label, reads, &c);
-    Term v = value_of(c.rhs, names, self, label, reads, &c);
+    Fluent f = fluent_of(c.lhs, names, self, reads, c);
+    Term v = value_of(c.rhs, names, self, reads, &c, c.where);
     for (Literal& l : reads) add_unique(into, std::move(l));
-    add_unique(into, Literal{std::move(f), c.op, v, false, &c});
+    add_unique(into, Literal{std::move(f), c.op, v, false, &c, c.where});
   }
 
   // An effect's reads (of its object's path and of the value assigned) happen as the step starts.
-  void effect(const model::Condition& c, const Names& names, const Term& self, const std::string& label, bool main,
-              std::vector<Effect>& into, std::vector<Literal>& reads) {
+  void effect(const model::Condition& c, const Names& names, const Term& self, bool main, std::vector<Effect>& into,
+              std::vector<Literal>& reads) {
     if (c.lhs.attrs.empty()) return;  // analysis refuses these
-    Fluent f = fluent_of(c.lhs, names, self, label, reads, &c);
-    Term v = value_of(c.rhs, names, self, label, reads, &c);
+    Fluent f = fluent_of(c.lhs, names, self, reads, c);
+    Term v = value_of(c.rhs, names, self, reads, &c, c.where);
     into.push_back(Effect{std::move(f), v, main, &c});
   }
 
@@ -690,7 +689,7 @@ std::string to_string(const Domain& d, const VarSpace& vs, const Literal& l) {
 }
 
 std::string to_string(const Domain& d, const VarSpace& vs, const Effect& e) {
-  return to_string(d, vs, Literal{e.fluent, Op::eq, e.value, false, e.origin});
+  return to_string(d, vs, Literal{e.fluent, Op::eq, e.value, false, e.origin, {}});
 }
 
 std::string dump_abstractions(const model::Model& model) {

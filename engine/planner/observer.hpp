@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "aip/diag/source.hpp"
+
 namespace aip::planner {
 
 enum class FlawKind : std::uint8_t { open_condition, threat, clash };
@@ -28,6 +30,8 @@ struct DeadEnd {
   std::size_t depth = 0;
   FlawKind kind = FlawKind::open_condition;
   std::string flaw;
+  diag::SourceRange where;  ///< where its condition was written, as PlanResult::failure_where
+  int step = -1;            ///< the step whose condition it is, as PlanResult::failure_step
 };
 
 /// Receives the search's events as they happen. Every member does nothing by default; the

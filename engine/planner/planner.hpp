@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "aip/diag/source.hpp"
 #include "aip/planner/check.hpp"
 #include "aip/planner/observer.hpp"
 #include "aip/planner/world.hpp"
@@ -102,6 +103,11 @@ struct PlanResult {
   Status status = Status::no_plan;
   Plan plan;              ///< found: the plan; otherwise the nearest partial plan (fewest open conditions)
   std::string failure;    ///< otherwise: which condition could not be achieved, and why
+  /// Otherwise, when known: where the condition `failure` names was written (a goal's own
+  /// condition in the problem; a task's or characteristic's subgoal or precondition, or the
+  /// argument of a subtask it reads), or the problem's `perform` that could not be placed.
+  diag::SourceRange failure_where;
+  int failure_step = -1;  ///< the step whose condition that is (-1 for a goal condition, or none)
   std::string limit;      ///< for limit: which limit stopped the search
   std::size_t open = 0;   ///< open conditions left in `plan` (0 when found)
   std::vector<std::string> open_conditions;  ///< otherwise: those of the nearest partial plan

@@ -77,6 +77,9 @@ struct Literal {
   Term value;
   bool binding = false;
   const model::Condition* origin = nullptr;  ///< the condition it was compiled from
+  /// Where it was written: its condition's range, or for the read of a subtask's argument
+  /// (`Front?.coordinates` in a call) that argument's. Invalid for literals made by hand.
+  diag::SourceRange where;
 };
 
 /// `fluent := value`, from the end of the step on.

@@ -63,7 +63,8 @@ TEST(PlanObserver, IsToldOfEveryRefinementAndTheDeadEndOfAShippedProblem) {
   const DeadEnd& d = rec.dead_ends[0];
   EXPECT_EQ(d.kind, FlawKind::open_condition);
   EXPECT_FALSE(d.flaw.empty());
-  EXPECT_NE(d.flaw.find(" for push-1"), std::string::npos) << d.flaw;
+  EXPECT_TRUE(d.where.valid());
+  EXPECT_GE(d.step, 2);
 }
 
 TEST(PlanObserver, SeesTheSameSearchAsNoObserverDoes) {
@@ -83,7 +84,7 @@ TEST(PlanObserver, SeesTheSameSearchAsNoObserverDoes) {
 
 TEST(PlanObserver, ADeadEndOnAGoalIsToldAtTheDepthItsRepairWouldHaveHad) {
   // Nothing gives a.clean = no: the dead end is reported at the depth its repair would have
-  // been.
+  // been, with the goal condition's range and no step.
   auto l = load_text(R"(
 primitive act(O? : thing)
 characteristic thing {
@@ -100,6 +101,8 @@ problem never { goal { a.done = yes  a.clean = no } }
   ASSERT_FALSE(rec.dead_ends.empty());
   EXPECT_EQ(rec.dead_ends[0].flaw, "a.clean = no for goal");
   EXPECT_EQ(rec.dead_ends[0].depth, 1U);
+  EXPECT_EQ(rec.dead_ends[0].step, -1);
+  EXPECT_EQ(rec.dead_ends[0].where, r.failure_where);
   EXPECT_EQ(rec.refinements.size(), r.stats.nodes);
 }
 

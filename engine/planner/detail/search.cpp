@@ -60,9 +60,15 @@ bool Search::out_of_limits(std::string& why) {
 PlanResult::Status Search::search(PlanResult& out) {
   if (!perform_ok_) {
     out.failure = perform_failure_;
+    out.failure_where = w_.perform->where;
     out.plan = plan_.snapshot();
     return PlanResult::Status::no_plan;
   }
+  auto report_failure = [&](std::string text) {
+    out.failure = std::move(text);
+    out.failure_where = nearest_where_;
+    out.failure_step = nearest_step_;
+  };
   std::vector<Frame> stack;
   std::size_t best_depth = 0;
   // Backjumping (conflict-directed): a failure explained by some frames goes back to the
@@ -87,7 +93,7 @@ PlanResult::Status Search::search(PlanResult& out) {
       out.limit = why;
       if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(flaws_.select(), false);
       out.plan = best_;
-      out.failure = nearest_failure_;
+      report_failure(nearest_failure_);
       return PlanResult::Status::limit;
     }
     Flaw f = flaws_.select();
@@ -163,7 +169,7 @@ PlanResult::Status Search::search(PlanResult& out) {
     }
     if (!applied) {
       out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
-      out.failure = nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_;
+      report_failure(nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_);
       return PlanResult::Status::no_plan;
     }
   }

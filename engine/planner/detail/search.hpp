@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aip/planner/detail/backjump.hpp"
@@ -36,6 +37,8 @@ class Search {
   [[nodiscard]] std::string clash_text(const Clash& c, const Plan& p) const;
   [[nodiscard]] std::string flaw_text(const Flaw& f, const Plan& p) const;
   [[nodiscard]] std::string choice_text(const Choice& c) const;
+  /// Where the condition a flaw is about was written, and the step it is a condition of.
+  [[nodiscard]] std::pair<diag::SourceRange, int> position(const Flaw& f) const;
   void report_dead_end(const Flaw& f, std::size_t depth) const;
 
   Domain& d_;
@@ -55,6 +58,8 @@ class Search {
   Plan best_;
   std::vector<std::string> best_open_;
   std::string nearest_failure_;
+  diag::SourceRange nearest_where_;
+  int nearest_step_ = -1;
 };
 
 }  // namespace aip::planner::detail

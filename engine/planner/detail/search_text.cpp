@@ -1,5 +1,7 @@
 // What the search says: the flaws and choices it reports to an observer, and the nearest
-// partial plan with the failure it is stuck on.
+// partial plan with the failure it is stuck on and where that condition was written.
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include "aip/planner/detail/search.hpp"
@@ -41,8 +43,33 @@ std::string Search::choice_text(const Choice& c) const {
   return how;
 }
 
+// An open condition is its own; a threat is to its link's condition, of the consumer; a clash
+// is placed at the first step's write. Goal conditions belong to no step.
+std::pair<diag::SourceRange, int> Search::position(const Flaw& f) const {
+  auto of = [](int step) { return step > goal_step ? step : -1; };
+  switch (f.kind) {
+    case Flaw::Kind::open: {
+      const Open& o = plan_.open()[f.index];
+      return {o.lit.where, of(o.step)};
+    }
+    case Flaw::Kind::threat: {
+      const CausalLink& k = plan_.link(plan_.threats()[f.index].link);
+      return {k.condition.where, of(k.consumer)};
+    }
+    case Flaw::Kind::clash: {
+      const Clash& c = plan_.clashes()[f.index];
+      const int e = flaws_.clash_effects(c).first;
+      const model::Condition* origin = e < 0 ? nullptr : plan_.step(c.a).effects[static_cast<std::size_t>(e)].origin;
+      return {origin ? origin->where : diag::SourceRange{}, of(c.a)};
+    }
+    case Flaw::Kind::none: break;
+  }
+  return {{}, -1};
+}
+
 void Search::report_dead_end(const Flaw& f, std::size_t depth) const {
-  observer_->dead_end(DeadEnd{depth, kind_of(f), flaw_text(f, plan_.snapshot())});
+  const auto [where, step] = position(f);
+  observer_->dead_end(DeadEnd{depth, kind_of(f), flaw_text(f, plan_.snapshot()), where, step});
 }
 
 void Search::remember_nearest(const Flaw& f, bool dead_end) {
@@ -51,6 +78,7 @@ void Search::remember_nearest(const Flaw& f, bool dead_end) {
   for (const Open& o : plan_.open()) {
     if (!o.done) best_open_.push_back(describe(o, best_));
   }
+  std::tie(nearest_where_, nearest_step_) = position(f);
   if (f.kind == Flaw::Kind::open) {
     const Open& o = plan_.open()[f.index];
     nearest_failure_ = dead_end ? fmt::format("no step can achieve {}{}", describe(o, best_),
