@@ -51,10 +51,10 @@ class PartialPlan {
   /// The initial state and the goal, ordered, with the goal's conditions open.
   void start(const World& w);
 
-  /// Adds the expansion's nodes as steps (the root under none, as given for `reason`), their
-  /// network, and their conditions to the agenda; each new step may threaten every link and
-  /// clash with the older steps writing an attribute it writes. Returns the step of the
-  /// expansion's root, or -1 if the plan would exceed `max_steps`.
+  /// Adds the expansion's nodes as steps (its root a top step, inserted to give the link
+  /// `reason`, or -1), their network, and their conditions to the agenda; each new step may
+  /// threaten every link and clash with the older steps writing an attribute it writes.
+  /// Returns the step of the expansion's root, or -1 if the plan would exceed `max_steps`.
   int add_expansion(const Expansion& e, int reason, std::size_t max_steps, std::vector<temporal::Edge>& changed);
   /// A causal link, and its threats from every step with effects.
   int add_link(int producer, int effect, int consumer, const Literal& l, bool rescue = false);
