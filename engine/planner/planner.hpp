@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "aip/diag/source.hpp"
 #include "aip/planner/check.hpp"
+#include "aip/planner/observer.hpp"
 #include "aip/planner/world.hpp"
 
 namespace aip::planner {
@@ -19,6 +21,12 @@ struct PlannerLimits {
   std::size_t max_steps = 5'000;         ///< steps of one partial plan
 };
 
+/// How to plan: the limits, and who watches the search (not owned; it must outlive the call).
+struct PlannerOptions {
+  PlannerLimits limits;
+  PlanObserver* observer = nullptr;
+};
+
 /// A step of a plan: a primitive or a higher-level task instance. Steps 0 and 1 are the
 /// initial state (it ends before every step starts) and the goal (it starts after all end).
 struct PlanStep {
@@ -27,6 +35,10 @@ struct PlanStep {
   const model::Task* task = nullptr;
   int parent = -1;    ///< the higher-level step it is a subtask of, or -1
   std::string label;  ///< its subtask label in the parent task
+  /// The subtask of the parent's task this step instantiates (its `label`, its line in the
+  /// sources). Null for a step with no parent: the initial state and the goal, a step
+  /// inserted for a condition and the problem's `perform`.
+  const model::Subtask* subtask = nullptr;
   std::vector<Term> args;
   std::vector<Literal> subgoals, preconditions;
   std::vector<Effect> effects;
@@ -91,6 +103,11 @@ struct PlanResult {
   Status status = Status::no_plan;
   Plan plan;              ///< found: the plan; otherwise the nearest partial plan (fewest open conditions)
   std::string failure;    ///< otherwise: which condition could not be achieved, and why
+  /// Otherwise, when known: where the condition `failure` names was written (a goal's own
+  /// condition in the problem; a task's or characteristic's subgoal or precondition, or the
+  /// argument of a subtask it reads), or the problem's `perform` that could not be placed.
+  diag::SourceRange failure_where;
+  int failure_step = -1;  ///< the step whose condition that is (-1 for a goal condition, or none)
   std::string limit;      ///< for limit: which limit stopped the search
   std::size_t open = 0;   ///< open conditions left in `plan` (0 when found)
   std::vector<std::string> open_conditions;  ///< otherwise: those of the nearest partial plan
@@ -98,6 +115,9 @@ struct PlanResult {
   CheckResult check;      ///< the independent checker's verdict on the plan found
 };
 
+/// Plans `world`: a plan whose every condition is given and protected, checked independently;
+/// or, failing that, the nearest partial plan and why. Never prints.
+[[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerOptions& options);
 [[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits = {});
 
 /// A term as bound in the plan: the object or value, or the variable's name.
