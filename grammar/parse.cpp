@@ -129,6 +129,9 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
   state.bad_escape = [&](std::uint32_t b, std::uint32_t e) {
     diags.report(diag::DiagId::parse_bad_escape, diag::SourceRange{file, b, e}, text.substr(b, e - b));
   };
+  state.keyword_label = [&](std::uint32_t b, std::uint32_t e, const std::string& keyword) {
+    diags.report(diag::DiagId::parse_keyword_label, diag::SourceRange{file, b, e}, keyword);
+  };
 
   ast::File out;
   if (auto bad = invalid_utf8(text)) {  // .aip source is UTF-8; anything else is refused whole

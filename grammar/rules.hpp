@@ -22,6 +22,8 @@ struct ParseState {
   std::function<void(std::uint32_t offset, const std::string& expected)> expected;
   /// A string literal's escape at [begin, end) is invalid.
   std::function<void(std::uint32_t begin, std::uint32_t end)> bad_escape;
+  /// A keyword at [begin, end) labels a subtask. The subtask is kept: only its label is wrong.
+  std::function<void(std::uint32_t begin, std::uint32_t end, const std::string& keyword)> keyword_label;
 };
 
 struct parse_state_tag;

@@ -45,6 +45,17 @@ struct report_expected : annotate {
   }
 };
 
+/// Reports a subtask labelled by a keyword (`on : grasp(O?)`) once the whole subtask has parsed:
+/// the subtask is kept, so the task and whatever calls it are analysed as if the label were a name.
+struct report_keyword_label : annotate {
+  template <typename T, typename It, typename Ctx>
+  void on_success(It const& first, It const& last, T& node, Ctx const& ctx) const {
+    annotate::on_success(first, last, node, ctx);
+    const ParseState& st = x3::get<parse_state_tag>(ctx).get();
+    if (st.keyword_label) st.keyword_label(node.label.begin, node.label.end, node.label.name);
+  }
+};
+
 /// Succeeds, consuming nothing, where a name follows a number on its line and cannot start what
 /// comes next (no ':', '=', '.' or comparison after it): `0.4 lb` is a unit the author meant, not a
 /// property or a condition that lost its operator, and is reported as such.
@@ -130,10 +141,12 @@ AIP_RULE(arg, ast::Arg, "an argument")
 AIP_RULE(args, std::vector<ast::Arg>, "an argument or ')'")
 AIP_RULE(call, ast::Call, "a call such as 'task(arguments)'")
 AIP_RULE(subtask, ast::Subtask, "a subtask")
+AIP_RULE(keyword_label, ast::Identifier, "a name")
 AIP_RULE(relation_name, ast::Identifier, "a relation name (< > = m mi o oi d di s si f fi)")
 AIP_RULE(base_relation, ast::Identifier, "a relation name (< > = m mi o oi d di s si f fi)")
 AIP_RULE(relation_names, std::vector<ast::Identifier>, "a relation name (< > = m mi o oi d di s si f fi) or ']'")
 AIP_RULE(relation_set, ast::RelationSet, "a relation set such as [<, m]")
+AIP_RULE(link_source, ast::Identifier, "a subtask's label")
 AIP_RULE(link_target, ast::Identifier, "the label of a subtask after the relation")
 AIP_RULE(link, ast::Link, "a temporal link")
 AIP_RULE(task_member, ast::TaskMember, "a condition block, a subtask 'label : task(...)' or a link 'a [<] b'")
@@ -170,6 +183,9 @@ AIP_WORDS(unknown_unit, "a unit (kg, g, m, cm, mm, km, N, kN, rad, deg, s, ms, m
 AIP_WORDS(after_property_name, "'=' and a value, or ':' and a type, after the property name")
 AIP_WORDS(after_label, "':' and a call (a subtask), or a relation and a label (a link), after the name")
 #undef AIP_WORDS
+
+struct keyword_subtask_class : report_keyword_label {};
+x3::rule<keyword_subtask_class, ast::Subtask> const keyword_subtask = "a subtask";
 
 struct decl_class : report_expected {};
 decl_type const decl = "a declaration";
@@ -249,15 +265,21 @@ auto const arg_def = operand >> -(':' > type_ref);
 auto const args_def = (')' >> no_args) | ((arg >> *(',' > arg)) > close_params);
 auto const call_def = identifier > open_call > args;
 auto const subtask_def = (identifier >> ':') > call;
+auto const keyword_label_def = tokens::keyword_token;
+auto const keyword_subtask_def = (keyword_label >> ':') > call;
 auto const relation_name_def = tokens::relation_name_token;
 auto const base_relation_def = tokens::base_relation_token;
 auto const relation_names_def =
     (']' >> no_names) | ((relation_name >> *(',' > relation_name)) > close_relations);
 auto const relation_set_def = ('[' > relation_names) | ('(' > *relation_name > close_paren_relations) |
                               x3::repeat(1)[base_relation];
-auto const link_target_def = tokens::identifier_token;
-auto const link_def = (identifier >> relation_set) > link_target;
-auto const task_member_def = block | subtask | link | (x3::omit[identifier] > after_label);
+// A label that is a keyword was reported where the subtask defines it; its links are read as
+// written. A keyword before '{' is not a label but the block the link is missing its label before.
+auto const link_target_def = tokens::identifier_token | (tokens::keyword_token >> !lit('{'));
+auto const link_source_def = tokens::identifier_token | tokens::keyword_token;
+auto const link_def = (link_source >> relation_set) > link_target;
+// Before the block: a label spelt like a block's kind (`subgoals : …`, `subgoals [<] b`) is a label.
+auto const task_member_def = keyword_subtask | link | block | subtask | (x3::omit[identifier] > after_label);
 auto const task_def = kw("task") > identifier > param_list > '{' > *task_member > close_task;
 auto const state_kind_def = kw_text("init") | kw_text("goal");
 auto const state_block_def = state_kind > '{' > conditions > close_conditions;
@@ -272,12 +294,13 @@ BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, qua
                     self_ref, path_root, path, triple, scalar, set_items, set_lit, operand, element_type, type_ref,
                     compare_op, condition, block_kind, block, param, params, param_list, import_path, import_decl,
                     primitive_decl, constraint, property, assignment, primitive_names, can, emit_lines, emit, member,
-                    members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args, call, subtask, relation_name,
-                    base_relation, relation_names, relation_set, link_target, link, task_member, task, state_kind,
-                    state_block, perform, agent_names, agent_list, problem_member, problem, decl)
+                    members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args,
+                    call, subtask, relation_name, base_relation, relation_names, relation_set, link_target, link,
+                    task_member, task, state_kind, state_block, perform, agent_names, agent_list, problem_member,
+                    problem, decl)
 BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions,
-                    close_blocks, close_members, close_lines, close_task, close_problem, open_call, unknown_unit, after_property_name,
-                    after_label)
+                    close_blocks, close_members, close_lines, close_task, close_problem, open_call, unknown_unit,
+                    after_property_name, after_label, keyword_label, keyword_subtask, link_source)
 
 }  // namespace rules
 

@@ -67,6 +67,16 @@ struct scan_identifier {
   }
 };
 
+/// A keyword where a name was meant (a subtask's label): the same spelling, not followed by '?'.
+struct scan_keyword {
+  std::size_t operator()(const char* p, const char* end, std::string& text) const {
+    std::size_t n = scan_name(p, end);
+    if (n == 0 || (p + n != end && p[n] == '?')) return 0;
+    text.assign(p, n);
+    return is_keyword(text) ? n : 0;
+  }
+};
+
 /// A name used as a value or a type: keywords other than the literals are allowed here
 /// (`power-status = on`, `attached-to : object`).
 struct scan_symbol {
@@ -204,6 +214,7 @@ struct unit_parser : x3::parser<unit_parser> {
 inline unit_parser const unit_token{};
 inline token_parser<scan_identifier> const identifier_token{};
 inline token_parser<scan_symbol> const symbol_token{};
+inline token_parser<scan_keyword> const keyword_token{};
 inline token_parser<scan_variable> const variable_token{};
 inline token_parser<scan_number> const number_token{};
 inline token_parser<scan_string> const string_token{};

@@ -156,7 +156,7 @@ inline std::string check_invariants(std::string_view text, diag::FileId id, cons
     if (d.severity != diag::Severity::error) return "a diagnostic that is not an error: " + d.message;
     if (d.id != diag::DiagId::parse_expected && d.id != diag::DiagId::parse_expected_declaration &&
         d.id != diag::DiagId::parse_bad_escape && d.id != diag::DiagId::parse_unterminated_string &&
-        d.id != diag::DiagId::too_many_errors &&
+        d.id != diag::DiagId::parse_keyword_label && d.id != diag::DiagId::too_many_errors &&
         d.id != diag::DiagId::not_utf8)
       return "a diagnostic that is not a syntax error: " + d.message;
     if (d.id == diag::DiagId::not_utf8 && (diags.diagnostics().size() != 1 || !file.decls.empty()))

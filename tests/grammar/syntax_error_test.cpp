@@ -154,6 +154,50 @@ TEST(Diagnostics, AnExpectationWithoutWordsBreaksTheInvariants) {
             "an expectation named by the grammar: expected a token, found 'primitive'");
 }
 
+// A keyword as a subtask's label is one error at the label, and the task is kept whole: its links
+// read the label as written, and what calls the task finds it.
+TEST(Recovery, AKeywordAsASubtaskLabelIsOneErrorAndTheTaskIsKept) {
+  Parsed p(
+      "task hold(O?) {\n"
+      "  on : grasp(O?)\n"
+      "  subgoals : lift(O?)\n"
+      "  let-go : release(O?)\n"
+      "  on [<] subgoals\n"
+      "  subgoals [<, m] let-go\n"
+      "  let-go [>] on\n"
+      "}\n"
+      "problem p { perform hold(cup) }\n");
+  EXPECT_EQ(p.messages(),
+            "2:3: 'on' is a keyword and cannot label a subtask; choose another label\n"
+            "3:3: 'subgoals' is a keyword and cannot label a subtask; choose another label\n");
+  ASSERT_EQ(p.file.decls.size(), 2U) << p.dump();
+  const auto* task = as<ast::Task>(p.file.decls[0]);
+  ASSERT_TRUE(task);
+  ASSERT_EQ(task->members.size(), 6U);
+  const auto* on = as<ast::Subtask>(task->members[0]);
+  ASSERT_TRUE(on);
+  EXPECT_EQ(on->label.name, "on");
+  EXPECT_EQ(p.span(on->label), "on");
+  EXPECT_EQ(on->call.name.name, "grasp");
+  const auto* link = as<ast::Link>(task->members[3]);
+  ASSERT_TRUE(link);
+  EXPECT_EQ(link->from.name, "on");
+  EXPECT_EQ(link->to.name, "subgoals");
+  EXPECT_EQ(as<ast::Link>(task->members[5])->to.name, "on");
+  EXPECT_EQ(testing::check_invariants(p), "");
+}
+
+// A keyword is a label only where a label can be: a block is still a block, and a link that lost
+// its target before a block says so.
+TEST(Recovery, AKeywordBeforeABraceIsNotALabel) {
+  Parsed good("task t(O?) { subgoals { O?.held = no }  a : grasp(O?) }\n");
+  EXPECT_EQ(good.messages(), "");
+  ASSERT_EQ(only<ast::Task>(good).members.size(), 2U);
+  EXPECT_TRUE(as<ast::Block>(only<ast::Task>(good).members[0]));
+  Parsed bad("task t(O?) { a : grasp(O?)  a [<] subgoals { O?.held = no } }\n");
+  EXPECT_EQ(bad.messages(), "1:35: expected the label of a subtask after the relation, found 'subgoals'\n");
+}
+
 TEST(Recovery, StopsAtTheErrorLimit) {
   std::string text;
   for (int k = 0; k < 200; ++k) text += "object o" + std::to_string(k) + " : c { m = }\n";
