@@ -56,37 +56,37 @@ struct report_keyword_label : annotate {
   }
 };
 
-/// Succeeds, consuming nothing, where a name follows a number on its line and cannot start what
-/// comes next (no ':', '=', '.' or comparison after it): `0.4 lb` is a unit the author meant, not a
-/// property or a condition that lost its operator, and is reported as such.
+/// A name where a quantity's unit would be (on the number's line, after spaces or tabs) that is no
+/// unit and cannot start what comes next (no ':', '=', '.' or comparison after it): `0.4 lb` is a
+/// unit the author meant, not a property or a condition that lost its operator. It is kept as the
+/// quantity's unit, so the analyser reports it and the declaration around it survives.
 struct unknown_unit_parser : x3::parser<unknown_unit_parser> {
-  using attribute_type = x3::unused_type;
-  static bool const has_attribute = false;
+  using attribute_type = std::string;
+  static bool const has_attribute = true;
 
   template <typename It, typename Ctx, typename RCtx, typename Attr>
-  bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr&) const {
-    const char* start = x3::get<parse_state_tag>(ctx).get().start;
-    auto blank = [](char c) { return c == ' ' || c == '\t'; };
-    auto number_char = [](char c) { return tokens::digit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' ||
-                                           c == 'E' || c == '+' || c == '-'; };
-    // `first` may already be past the blanks (an optional separator skipped them): look both ways.
-    const char* q = first;
-    while (q != start && blank(q[-1])) --q;
-    const char* p = first;
-    while (p != last && blank(*p)) ++p;
-    if (p == q || q == start || !tokens::digit(static_cast<unsigned char>(q[-1]))) return false;
-    while (q != start && number_char(q[-1])) --q;
-    if (q != start && tokens::name_char(static_cast<unsigned char>(q[-1]))) return false;  // `board-7`
-    std::string name;
-    std::size_t n = tokens::scan_identifier{}(p, last, name);
+  bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr& out) const {
+    It p = first;
+    while (p != last && (*p == ' ' || *p == '\t')) ++p;
+    if (p == first) return false;
+    std::string word;
+    std::size_t n = tokens::scan_identifier{}(p, last, word);
     if (n == 0) return false;
-    for (p += n; p != last && (tokens::layout(static_cast<unsigned char>(*p)) || *p == '#'); ++p)
-      if (*p == '#')
-        while (p + 1 != last && p[1] != '\n') ++p;  // a comment, up to its line break
-    return p == last || std::string_view(":=.!<>").find(*p) == std::string_view::npos;
+    It after = p + static_cast<std::ptrdiff_t>(n);
+    for (It q = after; q != last; ++q) {
+      if (*q == '#') {
+        while (q + 1 != last && q[1] != '\n') ++q;  // a comment, up to its line break
+      } else if (!tokens::layout(static_cast<unsigned char>(*q))) {
+        if (std::string_view(":=.!<>").find(*q) != std::string_view::npos) return false;
+        break;
+      }
+    }
+    x3::traits::move_to(word, out);
+    first = after;
+    return true;
   }
 };
-inline unknown_unit_parser const unknown_unit_ahead{};
+inline unknown_unit_parser const unknown_unit_token{};
 
 #define AIP_RULE(name, attribute, words) \
   struct name##_class : annotate {};     \
@@ -178,7 +178,6 @@ AIP_WORDS(close_lines, "an instruction string or '}'")
 AIP_WORDS(close_task, "a condition block, a subtask 'label : task(...)', a link 'a [<] b' or '}'")
 AIP_WORDS(close_problem, "init, goal, perform, agents, object, agent or '}'")
 AIP_WORDS(open_call, "'(' after the task name")
-AIP_WORDS(unknown_unit, "a unit (kg, g, m, cm, mm, km, N, kN, rad, deg, s, ms, min, h, Nm, mNm) after the number")
 // A name that starts a member or a task member but is followed by nothing that could continue it.
 AIP_WORDS(after_property_name, "'=' and a value, or ':' and a type, after the property name")
 AIP_WORDS(after_label, "':' and a call (a subtask), or a relation and a label (a link), after the name")
@@ -191,7 +190,7 @@ struct decl_class : report_expected {};
 decl_type const decl = "a declaration";
 
 auto const condition_sep = -(lit(',') | lit(';'));
-auto const conditions = *((unknown_unit_ahead > unknown_unit) | (condition >> condition_sep));
+auto const conditions = *(condition >> condition_sep);
 auto const no_params = attr(std::vector<ast::Param>{});
 auto const no_args = attr(std::vector<ast::Arg>{});
 auto const no_names = attr(std::vector<ast::Identifier>{});
@@ -209,7 +208,6 @@ auto const close_lines_def = lit('}');
 auto const close_task_def = lit('}');
 auto const close_problem_def = lit('}');
 auto const open_call_def = lit('(');
-auto const unknown_unit_def = x3::eps(false);
 auto const after_property_name_def = x3::eps(false);
 auto const after_label_def = x3::eps(false);
 
@@ -218,7 +216,7 @@ auto const variable_def = tokens::variable_token;
 auto const symbol_def = tokens::symbol_token;
 auto const attribute_name_def = tokens::identifier_token;
 auto const name_list_def = identifier >> *(',' > identifier);
-auto const quantity_def = tokens::number_token >> -tokens::unit_token;
+auto const quantity_def = tokens::number_token >> -(tokens::unit_token | unknown_unit_token);
 auto const string_lit_def = tokens::string_token;
 auto const bool_lit_def = (kw("yes") >> attr(true)) | (kw("no") >> attr(false)) | (kw("true") >> attr(true)) |
                           (kw("false") >> attr(false));
@@ -255,7 +253,7 @@ auto const emit_lines_def = ('{' > *string_lit > close_lines) | x3::repeat(1)[st
 auto const backend_name_def = tokens::identifier_token;
 auto const emitted_primitive_def = tokens::identifier_token;
 auto const emit_def = kw("emit") > backend_name > emitted_primitive > param_list > emit_lines;
-auto const member_def = (unknown_unit_ahead > unknown_unit) | constraint | can | emit | property | assignment |
+auto const member_def = constraint | can | emit | property | assignment |
                         (x3::omit[identifier] > after_property_name);
 auto const members_def = '{' > *member > close_members;
 auto const characteristic_def = kw("characteristic") > identifier > -(':' > name_list) > -members;
@@ -299,7 +297,7 @@ BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, qua
                     task_member, task, state_kind, state_block, perform, agent_names, agent_list, problem_member,
                     problem, decl)
 BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions,
-                    close_blocks, close_members, close_lines, close_task, close_problem, open_call, unknown_unit,
+                    close_blocks, close_members, close_lines, close_task, close_problem, open_call,
                     after_property_name, after_label, keyword_label, keyword_subtask, link_source)
 
 }  // namespace rules

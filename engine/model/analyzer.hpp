@@ -76,7 +76,11 @@ class Analyzer {
   std::optional<Type> resolve_type(const ast::TypeRef& t);
   std::optional<Value> convert(const ast::Operand& v, const Type& type);
   std::optional<Value> convert_scalar(const ast::Scalar& v, const Type& type);
-  Typed type_operand(const ast::Operand& v, ScopeContext& ctx);
+  /// `hint` is the type the operand is expected to have, where known: it only chooses the units an
+  /// unknown unit is compared with.
+  Typed type_operand(const ast::Operand& v, ScopeContext& ctx, const Type& hint = {});
+  /// Reports the unit of `q`, which is no unit, with the units of what `expected` measures.
+  void report_unknown_unit(const ast::Quantity& q, const Type& expected);
   Typed type_root(const ast::PathRoot& root, ScopeContext& ctx);
   bool refers_within(const Typed& operand, const Type& expected) const;
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);

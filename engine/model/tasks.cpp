@@ -71,7 +71,7 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
       ok = false;
       continue;
     }
-    Typed typed = type_operand(arg.value, ctx);
+    Typed typed = type_operand(arg.value, ctx, param.type);
     if (!typed.ok) {
       ok = false;
       continue;

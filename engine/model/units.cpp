@@ -51,6 +51,13 @@ std::optional<Unit> unit_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> unit_names(std::optional<Dimension> d) {
+  std::vector<std::string> out;
+  for (const NamedUnit& u : units)
+    if (!d || u.unit.dimension == *d) out.emplace_back(u.name);
+  return out;
+}
+
 std::string_view si_unit(Dimension d) {
   switch (d) {
     case Dimension::none: return "";

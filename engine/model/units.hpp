@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace aip::model {
 
@@ -20,6 +21,8 @@ struct Unit {
 
 /// The unit written after a number (`kg`, `cm`, `deg`, …).
 [[nodiscard]] std::optional<Unit> unit_named(std::string_view name);
+/// The names of the units of `d` (every unit if none is given), in the order of the unit table.
+[[nodiscard]] std::vector<std::string> unit_names(std::optional<Dimension> d = std::nullopt);
 /// The SI unit of a dimension (`kg`, `m`, `N`, `rad`, `s`, `Nm`), empty for none.
 [[nodiscard]] std::string_view si_unit(Dimension d);
 

@@ -84,6 +84,14 @@ Type type_of(const Value& v) {
   return {};
 }
 
+bool known_unit(const ast::Quantity& q) { return q.unit.empty() || unit_named(q.unit).has_value(); }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 std::optional<Quantity> quantity_of(const ast::Quantity& q) {
   double v = std::strtod(q.number.c_str(), nullptr);
   if (q.unit.empty()) return Quantity{v, Dimension::none};
@@ -122,6 +130,18 @@ std::optional<Type> Analyzer::resolve_type(const ast::TypeRef& t) {
     diags_.report(diag::DiagId::sema_unknown_type_suggest, range(t.name), t.name.name, *s);
   else diags_.report(diag::DiagId::sema_unknown_type, range(t.name), t.name.name);
   return std::nullopt;
+}
+
+void Analyzer::report_unknown_unit(const ast::Quantity& q, const Type& expected) {
+  SourceRange at = range(q);  // the unit ends the quantity
+  at.begin = at.end - std::min(at.end - at.begin, static_cast<std::uint32_t>(q.unit.size()));
+  std::optional<Dimension> measured;
+  if (expected.kind == Type::Kind::quantity) measured = expected.dimension;
+  std::vector<std::string> units = unit_names(measured);
+  if (auto s = support::closest(q.unit, units))
+    diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
+  else if (measured) diags_.report(diag::DiagId::sema_unknown_unit, at, q.unit, to_string(*measured), joined(units));
+  else diags_.report(diag::DiagId::sema_unknown_unit_any, at, q.unit, joined(units));
 }
 
 std::optional<Value> Analyzer::convert_scalar(const ast::Scalar& v, const Type& type) {
@@ -169,6 +189,10 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       return out;
     }
     std::optional<Value> operator()(const ast::Quantity& q) const {
+      if (!known_unit(q)) {
+        a.report_unknown_unit(q, type);
+        return std::nullopt;
+      }
       auto value = quantity_of(q);
       if (!value) return mismatch(q);
       bool fits = type.kind == Type::Kind::unknown ||
@@ -223,6 +247,10 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       out.kind = Value::Kind::position;
       out.where = a.range(t);
       for (const ast::Quantity* q : {&t.x, &t.y, &t.z}) {
+        if (!known_unit(*q)) {
+          a.report_unknown_unit(*q, Type{Type::Kind::quantity, Dimension::length});
+          return std::nullopt;
+        }
         auto value = quantity_of(*q);
         if (!value || value->dimension != Dimension::length) {
           a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(*q), "a length", describe(ast::Operand(*q)));
@@ -347,7 +375,7 @@ bool Analyzer::refers_within(const Typed& operand, const Type& expected) const {
   return operand.path.root.object->has(expected.restriction);
 }
 
-Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
+Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx, const Type& hint) {
   if (const auto* p = boost::get<ast::Path>(&v)) {
     Typed t = type_root(p->root, ctx);
     t.path.where = range(*p);
@@ -405,6 +433,11 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
     return t;
   }
   Typed t;
+  if (const auto* q = boost::get<ast::Quantity>(&v); q && !known_unit(*q)) {
+    report_unknown_unit(*q, hint);
+    t.ok = false;
+    return t;
+  }
   std::optional<Value> value = convert(v, Type{});
   t.ok = value.has_value();
   if (value) {
@@ -419,7 +452,7 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
 
 std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect) {
   Typed lhs = type_operand(c.lhs, ctx);
-  Typed rhs = type_operand(c.rhs, ctx);
+  Typed rhs = type_operand(c.rhs, ctx, lhs.type);
   if (!lhs.ok || !rhs.ok) return std::nullopt;
   Condition out;
   out.where = range(c);

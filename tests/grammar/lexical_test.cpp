@@ -98,6 +98,37 @@ TEST(Lexical, AUnitIsOnItsNumbersLine) {
   EXPECT_EQ(split.messages(), "2:6: expected '=' and a value, or ':' and a type, after the property name, found '}'\n");
 }
 
+// A name on a number's line that is no unit and cannot start what follows is the unit the author
+// meant: the parser keeps it in the quantity for the analyser to report, and the declaration stays
+// whole. A name that can start what follows (`x.y`, `depth =`, a comparison) is not a unit.
+TEST(Lexical, AnUnknownUnitIsKeptInItsQuantity) {
+  Parsed p("object o : c { mass = 0.4 lb  depth = 3 cm  at = (1 m, 2 inch, 3 m) }");
+  EXPECT_EQ(p.messages(), "");
+  const auto& o = only<ast::Instance>(p);
+  ASSERT_EQ(o.members.size(), 3U);
+  const auto* mass = as<ast::Quantity>(as<ast::Assignment>(o.members[0])->value);
+  ASSERT_TRUE(mass);
+  EXPECT_EQ(mass->number, "0.4");
+  EXPECT_EQ(mass->unit, "lb");
+  EXPECT_EQ(p.span(*mass), "0.4 lb");
+  EXPECT_EQ(to_source(as<ast::Assignment>(o.members[2])->value), "(1 m, 2 inch, 3 m)");
+  struct Case {
+    const char* text;
+    const char* quantity;
+  };
+  for (const Case& c : std::vector<Case>{{"on c p() { subgoals { self.mass < 3 lb } }", "3 lb"},
+                                         {"on c p() { subgoals { self.mass < 3 lb # x\n } }", "3 lb"},
+                                         {"task t(O?) { a : push(O?, 3 ft) }", "3 ft"},
+                                         {"problem q { init { o.mass = 2 lbs } }", "2 lbs"}}) {
+    Parsed q(c.text);
+    EXPECT_EQ(q.messages(), "") << c.text;
+    EXPECT_NE(q.dump().find(c.quantity), std::string::npos) << q.dump();
+  }
+  Parsed next("on c p() { subgoals { self.mass < 3 x.y = 4  self.n = 3 y != 4  self.n = 3 # n\n  z = 5 } }");
+  EXPECT_EQ(next.messages(), "");
+  EXPECT_EQ(only<ast::Constraint>(next).blocks[0].conditions.size(), 6U) << next.dump();
+}
+
 TEST(Lexical, RelationNamesEndAtLayoutAndSplitFromLabels) {
   Parsed p("task t() { a<b  c [<,m,\tmi\v, mj] d  e(< =)f  g [<\r\n, >] h }");
   const auto& t = only<ast::Task>(p);

@@ -65,10 +65,6 @@ TEST(Diagnostics, ExpectedMessagesPointAtTheToken) {
            {"task t() { a [< b }", "1:17: expected ',' or ']' after a relation, found 'b'\n"},
            {"object o : c { mass 0.4 kg }", "1:21: expected '=' and a value, or ':' and a type, after the property "
                                             "name, found '0.4'\n"},
-           {"object o : c { mass = 0.4 lb }", "1:27: expected a unit (kg, g, m, cm, mm, km, N, kN, rad, deg, s, ms, "
-                                             "min, h, Nm, mNm) after the number, found 'lb'\n"},
-           {"on c p() { subgoals { self.mass < 3 lb } }", "1:37: expected a unit (kg, g, m, cm, mm, km, N, kN, rad, "
-                                                         "deg, s, ms, min, h, Nm, mNm) after the number, found 'lb'\n"},
            {"on c p() { subgoals { self.mass < 3 x.y } }", "1:41: expected a comparison operator (=, !=, <, <=, >, "
                                                           ">=), found '}'\n"},
            {"on c p() { subgoals { self.mass < 3 x # why\n .y } }", "2:5: expected a comparison operator (=, !=, <, "
