@@ -13,6 +13,7 @@
 #include "aip/model/model.hpp"
 #include "aip/model/modules.hpp"
 #include "aip/model/sema.hpp"
+#include "aip/support/suggest.hpp"
 
 namespace aip::model::detail {
 
@@ -44,7 +45,9 @@ class Analyzer {
            const SemaOptions& options)
       : model_(model), sources_(sources), diags_(diags), options_(options) {}
 
-  void run(std::vector<LoadedFile>& files);
+  /// `every_import_loaded` is false if a file or an import could not be read: a name the
+  /// analyser cannot find may be declared there, so it is not reported.
+  void run(std::vector<LoadedFile>& files, bool every_import_loaded = true);
 
  private:
   // --- declare.cpp: names, primitives, instances, problems --------------------------------------------
@@ -86,6 +89,13 @@ class Analyzer {
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);
   void analyse_block(const ast::Block& b, Conditions& into, ScopeContext& ctx);
   Type property_type(const Type& of, const std::string& attr, SourceRange at, const std::string& shown);
+  /// A property of something whose characteristics are not known exactly: some characteristic must
+  /// declare it. Its type if that is unique, else unknown; nullopt (after reporting) if none does.
+  std::optional<Type> property_anywhere(const std::string& attr, SourceRange at);
+  /// `name = value` for a property `owner` does not have: an error, unless `owner` is incomplete
+  /// and some characteristic declares the property (then the value is checked against its type).
+  void report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
+                               const std::vector<const Property*>& known);
   /// Records what a variable is known to be; false (after reporting) if it was known otherwise.
   bool note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at);
   Constraint analyse_constraint(const Characteristic& owner, const ast::Constraint& a);
@@ -108,6 +118,25 @@ class Analyzer {
     if (where.valid()) b.note(id, where, std::forward<Args>(args)...);
   }
   std::vector<std::string> names_of_kind(const std::string& kind) const;
+  /// Reports `name`, which is not found, with the nearest of `candidates` if one is close (`suggest`,
+  /// else `plain`); `owner…` come before the name in the message. Nothing is reported when a file
+  /// could not be read: the name may be declared there.
+  template <typename... Owner>
+  void report_unknown(diag::DiagId plain, diag::DiagId suggest, SourceRange at, const std::string& name,
+                      const std::vector<std::string>& candidates, const Owner&... owner) {
+    if (every_import_loaded_) report_nearest(plain, suggest, at, name, candidates, owner...);
+  }
+  /// The same, whatever was read: for what no other file can declare (a label, a property of a
+  /// characteristic whose bases are all known).
+  template <typename... Owner>
+  void report_nearest(diag::DiagId plain, diag::DiagId suggest, SourceRange at, const std::string& name,
+                      const std::vector<std::string>& candidates, const Owner&... owner) {
+    if (auto s = support::closest(name, candidates)) diags_.report(suggest, at, owner..., name, *s);
+    else diags_.report(plain, at, owner..., name);
+  }
+  /// Reports an unknown characteristic among the bases of `heir` (or its characteristics, for an
+  /// object), which is then incomplete.
+  void report_unknown_base(const ast::Identifier& id, bool& heir_incomplete);
   std::vector<std::string> all_property_names() const;
   std::vector<Param> analyse_params(const std::vector<ast::Param>& params, Scope* scope);
 
@@ -139,6 +168,7 @@ class Analyzer {
   std::unordered_map<const Characteristic*, int> linearize_state_;  ///< 1: in progress, 2: done
   std::set<const Characteristic*> cut_;  ///< linearisations left at {c, entity} after an error
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
+  bool every_import_loaded_ = true;
 };
 
 }  // namespace aip::model::detail

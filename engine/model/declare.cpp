@@ -2,7 +2,6 @@
 #include <algorithm>
 
 #include "aip/model/analyzer.hpp"
-#include "aip/support/suggest.hpp"
 
 namespace aip::model::detail {
 
@@ -15,7 +14,8 @@ std::string count_of(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
-void Analyzer::run(std::vector<LoadedFile>& files) {
+void Analyzer::run(std::vector<LoadedFile>& files, bool every_import_loaded) {
+  every_import_loaded_ = every_import_loaded;
   // The implicit root of every characteristic: what every object has.
   model_.characteristics.push_back({});
   entity_ = &model_.characteristics.back();
@@ -44,9 +44,16 @@ void Analyzer::run(std::vector<LoadedFile>& files) {
   each(primitives_, [this](Primitive& p, const ast::Primitive& a) { analyse_primitive(p, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic& a) { analyse_bases(c, a); });
   each(characteristics_, [this](Characteristic& c, const ast::Characteristic&) { linearize(c); });
+  // An error in an ancestor's inheritance leaves its heirs short of what they were meant to have.
+  for (Characteristic& c : model_.characteristics)
+    c.incomplete = c.incomplete || std::any_of(c.linearization.begin(), c.linearization.end(),
+                                               [](const Characteristic* a) { return a->incomplete; });
   // Bases before what derives from them: a base's linearisation is a proper part of its heirs'.
+  // Incomplete ones last (no complete one derives from them): a property they do not have is looked
+  // for among the properties of every other characteristic.
   std::stable_sort(characteristics_.begin(), characteristics_.end(), [](const auto& x, const auto& y) {
-    return x.entity->linearization.size() < y.entity->linearization.size();
+    return std::pair(x.entity->incomplete, x.entity->linearization.size()) <
+           std::pair(y.entity->incomplete, y.entity->linearization.size());
   });
   // Instances are linearised before any value is converted: a reference restricted to a
   // characteristic (`mount : rack = rack-1`) is checked against what the object has.
@@ -65,9 +72,8 @@ void Analyzer::run(std::vector<LoadedFile>& files) {
     }
     const Characteristic* owner = model_.characteristic(c->characteristic->name);
     if (!owner) {
-      auto s = support::closest(c->characteristic->name, names_of_kind("characteristic"));
-      if (s) diags_.report(diag::DiagId::sema_unknown_characteristic_suggest, range(*c->characteristic), c->characteristic->name, *s);
-      else diags_.report(diag::DiagId::sema_unknown_characteristic, range(*c->characteristic), c->characteristic->name);
+      report_unknown(diag::DiagId::sema_unknown_characteristic, diag::DiagId::sema_unknown_characteristic_suggest,
+                     range(*c->characteristic), c->characteristic->name, names_of_kind("characteristic"));
       continue;
     }
     auto& mutable_owner = const_cast<Characteristic&>(*owner);  // the model is being built
@@ -129,6 +135,15 @@ std::vector<std::string> Analyzer::names_of_kind(const std::string& kind) const 
       out.push_back(name);
   std::sort(out.begin(), out.end());  // suggestions must not depend on hash order
   return out;
+}
+
+void Analyzer::report_unknown_base(const ast::Identifier& id, bool& heir_incomplete) {
+  heir_incomplete = true;
+  std::string kind = kind_of(id.name);
+  if (!kind.empty()) diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, with_article(kind));
+  else
+    report_unknown(diag::DiagId::sema_unknown_characteristic, diag::DiagId::sema_unknown_characteristic_suggest,
+                   range(id), id.name, names_of_kind("characteristic"));
 }
 
 void Analyzer::declare(const LoadedFile& f) {
@@ -221,14 +236,7 @@ void Analyzer::analyse_instance_shape(Instance& inst, const ast::Instance& a) {
   for (const ast::Identifier& id : a.characteristics) {
     const Characteristic* c = model_.characteristic(id.name);
     if (!c) {
-      std::string kind = kind_of(id.name);
-      if (!kind.empty()) {
-        diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, with_article(kind));
-      } else if (auto s = support::closest(id.name, names_of_kind("characteristic"))) {
-        diags_.report(diag::DiagId::sema_unknown_characteristic_suggest, range(id), id.name, *s);
-      } else {
-        diags_.report(diag::DiagId::sema_unknown_characteristic, range(id), id.name);
-      }
+      report_unknown_base(id, inst.incomplete);
       continue;
     }
     if (std::find(inst.characteristics.begin(), inst.characteristics.end(), c) != inst.characteristics.end()) {
@@ -238,9 +246,14 @@ void Analyzer::analyse_instance_shape(Instance& inst, const ast::Instance& a) {
     inst.characteristics.push_back(c);
   }
   std::string failure;
-  if (auto lin = c3(inst.characteristics, failure)) inst.linearization = *lin;
-  else diags_.report(diag::DiagId::sema_inheritance_order, range(a.name), inst.name, failure);
+  if (auto lin = c3(inst.characteristics, failure)) {
+    inst.linearization = *lin;
+  } else {
+    diags_.report(diag::DiagId::sema_inheritance_order, range(a.name), inst.name, failure);
+    inst.incomplete = true;
+  }
   if (inst.linearization.empty()) inst.linearization = {entity_};
+  for (const Characteristic* c : inst.linearization) inst.incomplete = inst.incomplete || c->incomplete;
 }
 
 void Analyzer::analyse_instance_properties(Instance& inst) {
@@ -262,11 +275,7 @@ void Analyzer::analyse_instance_members(Instance& inst, const ast::Instance& a) 
     if (const auto* as = boost::get<ast::Assignment>(&m)) {
       const Property* p = inst.find_property(as->name.name);
       if (!p) {
-        std::vector<std::string> names;
-        for (const Property* q : inst.properties) names.push_back(q->name);
-        if (auto s = support::closest(as->name.name, names))
-          diags_.report(diag::DiagId::sema_unknown_property_suggest, range(as->name), inst.name, as->name.name, *s);
-        else diags_.report(diag::DiagId::sema_unknown_property, range(as->name), inst.name, as->name.name);
+        report_unknown_property(inst.name, inst.incomplete, *as, inst.properties);
         continue;
       }
       if (!given.insert(p->name).second) {
@@ -317,6 +326,7 @@ void Analyzer::check_parts_and_parents() {
 void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {
   ScopeContext ctx{&p.scope, nullptr, false};
   bool has_goal = false;
+  bool has_perform = false;  // as written: a perform whose call has an error is still a perform
   for (const ast::ProblemMember& m : a.members) {
     if (const auto* s = boost::get<ast::StateBlock>(&m)) {
       bool init = s->kind == "init";
@@ -329,18 +339,18 @@ void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {
         if (auto cond = analyse_condition(c, ctx, init)) (init ? p.init : p.goal).push_back(*cond);
       }
     } else if (const auto* perf = boost::get<ast::Perform>(&m)) {
-      if (p.perform) {
+      if (has_perform) {
         diags_.report(diag::DiagId::sema_duplicate_value, range(*perf), "perform");
         continue;
       }
+      has_perform = true;
       p.perform = analyse_call(perf->call, "perform", ctx);
     } else if (const auto* agents = boost::get<ast::AgentList>(&m)) {
       for (const ast::Identifier& id : agents->agents) {
         const Instance* inst = model_.instance(id.name);
         if (!inst) {
-          if (auto sug = support::closest(id.name, names_of_kind("agent")))
-            diags_.report(diag::DiagId::sema_unknown_name_suggest, range(id), id.name, *sug);
-          else diags_.report(diag::DiagId::sema_unknown_agent, range(id), id.name);
+          report_unknown(diag::DiagId::sema_unknown_agent, diag::DiagId::sema_unknown_name_suggest, range(id), id.name,
+                         names_of_kind("agent"));
         } else if (!inst->is_agent) {
           diags_.report(diag::DiagId::sema_not_an_agent, range(id), id.name)
               .note(diag::DiagId::note_declared_here, inst->where, id.name);
@@ -350,8 +360,8 @@ void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {
       }
     }
   }
-  if (has_goal && p.perform) diags_.report(diag::DiagId::sema_problem_goal_and_perform, range(a.name), p.name);
-  if (!has_goal && !p.perform) diags_.report(diag::DiagId::sema_problem_no_goal, range(a.name), p.name);
+  if (has_goal && has_perform) diags_.report(diag::DiagId::sema_problem_goal_and_perform, range(a.name), p.name);
+  if (!has_goal && !has_perform) diags_.report(diag::DiagId::sema_problem_no_goal, range(a.name), p.name);
 }
 
 }  // namespace aip::model::detail

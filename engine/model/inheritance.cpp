@@ -3,7 +3,6 @@
 #include <unordered_map>
 
 #include "aip/model/analyzer.hpp"
-#include "aip/support/suggest.hpp"
 
 namespace aip::model::detail {
 
@@ -25,11 +24,7 @@ void Analyzer::analyse_bases(Characteristic& c, const ast::Characteristic& a) {
   for (const ast::Identifier& id : a.bases) {
     const Characteristic* b = model_.characteristic(id.name);
     if (!b) {
-      std::string kind = kind_of(id.name);
-      if (!kind.empty()) diags_.report(diag::DiagId::sema_not_a_characteristic, range(id), id.name, with_article(kind));
-      else if (auto s = support::closest(id.name, names_of_kind("characteristic")))
-        diags_.report(diag::DiagId::sema_unknown_characteristic_suggest, range(id), id.name, *s);
-      else diags_.report(diag::DiagId::sema_unknown_characteristic, range(id), id.name);
+      report_unknown_base(id, c.incomplete);
       continue;
     }
     if (std::find(c.bases.begin(), c.bases.end(), b) != c.bases.end()) {
@@ -113,6 +108,7 @@ void Analyzer::linearize(Characteristic& root) {
         for (auto it = from; it != stack.end(); ++it) cycle.push_back(it->c);
         cycle.push_back(b);
         diags_.report(diag::DiagId::sema_inheritance_cycle, b->where, b->name, names(cycle, " -> "));
+        for (auto it = from; it != stack.end(); ++it) it->c->incomplete = true;
         f.cyclic = true;
       }
       continue;
@@ -129,6 +125,7 @@ void Analyzer::linearize(Characteristic& root) {
     // Heirs of a characteristic cut for its size are cut too, silently: the error was reported.
     if (std::any_of(c.bases.begin(), c.bases.end(), [&](const Characteristic* b) { return cut_.count(b) > 0; })) {
       cut_.insert(&c);
+      c.incomplete = true;
       c.linearization = {&c, entity_};
       continue;
     }
@@ -137,6 +134,7 @@ void Analyzer::linearize(Characteristic& root) {
       if (rest->size() > options_.max_ancestors) {
         diags_.report(diag::DiagId::sema_too_many_ancestors, c.where, c.name, options_.max_ancestors);
         cut_.insert(&c);
+        c.incomplete = true;
         c.linearization = {&c, entity_};
         continue;
       }
@@ -145,6 +143,7 @@ void Analyzer::linearize(Characteristic& root) {
       c.linearization.insert(c.linearization.end(), rest->begin(), rest->end());
     } else {
       diags_.report(diag::DiagId::sema_inheritance_order, c.where, c.name, failure);
+      c.incomplete = true;
       c.linearization = {&c, entity_};
     }
   }
@@ -171,11 +170,7 @@ void Analyzer::analyse_properties(Characteristic& c, const ast::Characteristic& 
     if (!as) continue;
     const Property* p = c.find_property(as->name.name);
     if (!p) {
-      std::vector<std::string> known;
-      for (const Property* q : c.properties) known.push_back(q->name);
-      if (auto s = support::closest(as->name.name, known))
-        diags_.report(diag::DiagId::sema_unknown_property_suggest, range(as->name), c.name, as->name.name, *s);
-      else diags_.report(diag::DiagId::sema_unknown_property, range(as->name), c.name, as->name.name);
+      report_unknown_property(c.name, c.incomplete, *as, c.properties);
       continue;
     }
     if (p->declared_in == &c) {

@@ -164,6 +164,9 @@ struct Characteristic {
   std::vector<Constraint> constraints;
   std::vector<const Primitive*> can;
   std::vector<Emit> emits;
+  /// Its inheritance had an error (a base unknown, a cycle, no C3 order), here or in an ancestor:
+  /// it may lack what it was meant to have, so the analyser does not report what is missing.
+  bool incomplete = false;
   SourceRange where;
 
   [[nodiscard]] const Property* find_property(std::string_view name) const;
@@ -184,6 +187,7 @@ struct Instance {
   std::vector<const Emit*> emits;     ///< agents: own first, then inherited
   std::vector<Emit> own_emits;
   std::string problem;  ///< the problem it is local to, or empty
+  bool incomplete = false;  ///< as for a characteristic: one of its characteristics is unknown or incomplete
   SourceRange where;
 
   [[nodiscard]] bool has(const Characteristic* c) const;

@@ -52,10 +52,14 @@ void ModuleLoader::load_root(const std::string& path) {
   if (loaded_.size() >= options_.max_files) {
     if (!too_many_) diags_.report(diag::DiagId::sema_too_many_files, {}, options_.max_files);
     too_many_ = true;
+    every_import_loaded_ = false;
     return;
   }
   auto id = support::load_file(sources_, diags_, path, options_.max_input_bytes);
-  if (!id) return;
+  if (!id) {
+    every_import_loaded_ = false;
+    return;
+  }
   loaded_.insert(c);
   parse_and_follow(*id, c, fs::path(path).parent_path().string());
 }
@@ -71,7 +75,11 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
   std::vector<std::pair<std::string, diag::SourceRange>> seen;
   for (const grammar::ast::Decl& d : ast.decls) {
     const auto* imp = boost::get<grammar::ast::Import>(&d);
-    if (!imp || too_many_) continue;
+    if (!imp) continue;
+    if (too_many_) {
+      every_import_loaded_ = false;
+      continue;
+    }
     diag::SourceRange at{id, imp->path.begin, imp->path.end};
     auto dup = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == imp->path.value; });
     if (dup != seen.end()) {
@@ -89,6 +97,7 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
       if (!options_.installed_root.empty()) searched += ", " + options_.installed_root;
       diags_.report(diag::DiagId::sema_import_not_found, at, imp->path.value)
           .note(diag::DiagId::note_searched, at, searched);
+      every_import_loaded_ = false;
       continue;
     }
     std::string c = canonical(*found);
@@ -102,15 +111,20 @@ void ModuleLoader::parse_and_follow(diag::FileId id, const std::string& canonica
     if (loaded_.count(c)) continue;
     if (stack_.size() >= max_import_depth) {
       diags_.report(diag::DiagId::sema_import_too_deep, at, max_import_depth);
+      every_import_loaded_ = false;
       continue;
     }
     if (loaded_.size() >= options_.max_files) {  // once: a hostile fan of imports stops here
       if (!too_many_) diags_.report(diag::DiagId::sema_too_many_files, at, options_.max_files);
       too_many_ = true;
+      every_import_loaded_ = false;
       continue;
     }
     auto fid = support::load_file(sources_, diags_, *found, options_.max_input_bytes);
-    if (!fid) continue;
+    if (!fid) {
+      every_import_loaded_ = false;
+      continue;
+    }
     loaded_.insert(c);
     parse_and_follow(*fid, c, fs::path(*found).parent_path().string());
   }

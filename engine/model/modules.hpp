@@ -30,6 +30,9 @@ class ModuleLoader {
 
   /// Every file, each after the files it imports.
   [[nodiscard]] std::vector<LoadedFile>& files() { return files_; }
+  /// False if a file named or imported could not be read or was not followed (not found, too
+  /// deep, past the file limit): the names it declares are missing, and were reported once there.
+  [[nodiscard]] bool every_import_loaded() const { return every_import_loaded_; }
 
  private:
   void parse_and_follow(diag::FileId id, const std::string& canonical, const std::string& dir);
@@ -42,6 +45,7 @@ class ModuleLoader {
   std::set<std::string> loaded_;
   std::vector<std::string> stack_;  ///< files being loaded, for cycle detection
   bool too_many_ = false;           ///< the file limit was reached: no further imports are followed
+  bool every_import_loaded_ = true;
 };
 
 }  // namespace aip::model

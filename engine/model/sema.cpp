@@ -11,7 +11,7 @@ Model analyse(const std::vector<std::string>& files, diag::SourceManager& source
   ModuleLoader loader(sources, diags, options);
   for (const std::string& f : files) loader.load_root(f);
   Model model;
-  detail::Analyzer(model, sources, diags, options).run(loader.files());
+  detail::Analyzer(model, sources, diags, options).run(loader.files(), loader.every_import_loaded());
   return model;
 }
 
@@ -20,7 +20,7 @@ Model analyse_text(const std::string& name, const std::string& text, diag::Sourc
   ModuleLoader loader(sources, diags, options);
   loader.load_text(name, text);
   Model model;
-  detail::Analyzer(model, sources, diags, options).run(loader.files());
+  detail::Analyzer(model, sources, diags, options).run(loader.files(), loader.every_import_loaded());
   return model;
 }
 

@@ -14,6 +14,9 @@ namespace {
 
 bool accepts(const Type& param, const Type& arg) {
   if (param.kind == Type::Kind::unknown || arg.kind == Type::Kind::unknown) return true;
+  // A characteristic whose inheritance had an error may derive from more than is known.
+  if ((param.restriction && param.restriction->incomplete) || (arg.restriction && arg.restriction->incomplete))
+    return true;
   if (param.kind != arg.kind || param.is_set != arg.is_set) return false;
   if (param.kind == Type::Kind::quantity) return param.dimension == arg.dimension;
   if (param.kind == Type::Kind::object && param.restriction && arg.restriction)
@@ -38,9 +41,8 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
     params = &t->params;
     declared = t->where;
   } else {
-    if (auto sug = support::closest(call.name.name, names_of_kind("callable")))
-      diags_.report(diag::DiagId::sema_unknown_callable_suggest, range(call.name), call.name.name, *sug);
-    else diags_.report(diag::DiagId::sema_unknown_callable, range(call.name), call.name.name);
+    report_unknown(diag::DiagId::sema_unknown_callable, diag::DiagId::sema_unknown_callable_suggest, range(call.name),
+                   call.name.name, names_of_kind("callable"));
     return std::nullopt;
   }
   if (params->size() != call.args.size()) {
@@ -65,9 +67,8 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
     // A name where an object is expected is an unknown object, as in conditions, not a symbol.
     const auto* name = boost::get<ast::Identifier>(&arg.value);
     if (name && param.type.kind == Type::Kind::object && !model_.instance(name->name)) {
-      if (auto sug = support::closest(name->name, names_of_kind("instance")))
-        diags_.report(diag::DiagId::sema_unknown_name_suggest, range(*name), name->name, *sug);
-      else diags_.report(diag::DiagId::sema_unknown_name, range(*name), name->name);
+      report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, range(*name), name->name,
+                     names_of_kind("instance"));
       ok = false;
       continue;
     }
@@ -84,7 +85,7 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
       typed.type = ctx.scope->at(typed.path.root.variable).type;
     }
     if (typed.path.root.kind == Term::Kind::object && typed.path.attrs.empty() && param.type.restriction &&
-        !typed.path.root.object->has(param.type.restriction)) {
+        !typed.path.root.object->has(param.type.restriction) && !typed.path.root.object->incomplete) {
       diags_.report(diag::DiagId::sema_type_mismatch, typed.path.where, "a " + param.type.restriction->name,
                     "'" + typed.path.root.object->name + "'")
           .note(diag::DiagId::note_declared_here, typed.path.root.object->where, typed.path.root.object->name);
@@ -141,9 +142,8 @@ void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links
   for (const Subtask& s : t.subtasks) labels.push_back(s.label);
   auto node = [&](const ast::Identifier& id) -> std::optional<temporal::NodeId> {
     if (auto n = t.network.find(id.name)) return n;
-    if (auto s = support::closest(id.name, labels))
-      diags_.report(diag::DiagId::sema_unknown_label_suggest, range(id), t.name, id.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_label, range(id), t.name, id.name);
+    report_nearest(diag::DiagId::sema_unknown_label, diag::DiagId::sema_unknown_label_suggest, range(id), id.name, labels,
+                   t.name);
     return std::nullopt;
   };
   for (const ast::Link* l : links) {

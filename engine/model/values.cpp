@@ -45,9 +45,19 @@ std::string describe(const ast::Operand& v) {
   return v.apply_visitor(V{});
 }
 
+/// True for a reference to a characteristic whose inheritance had an error: what it derives from
+/// is not known exactly, so no relation with another characteristic is denied.
+bool unsure(const Type& t) { return t.kind == Type::Kind::object && t.restriction && t.restriction->incomplete; }
+
+std::vector<std::string> names_of(const std::vector<const Property*>& properties) {
+  std::vector<std::string> out;
+  for (const Property* p : properties) out.push_back(p->name);
+  return out;
+}
+
 /// True if every value of `narrow` is a value of `wide`.
 bool narrows(const Type& narrow, const Type& wide) {
-  if (wide.kind == Type::Kind::unknown) return true;
+  if (wide.kind == Type::Kind::unknown || unsure(narrow) || unsure(wide)) return true;
   if (narrow.kind != wide.kind || narrow.is_set != wide.is_set) return false;
   if (narrow.kind == Type::Kind::quantity) return narrow.dimension == wide.dimension;
   if (narrow.kind == Type::Kind::object && wide.restriction)
@@ -58,7 +68,7 @@ bool narrows(const Type& narrow, const Type& wide) {
 bool numeric(const Type& t) { return t.kind == Type::Kind::number || t.kind == Type::Kind::quantity; }
 
 bool compatible(const Type& a, const Type& b) {
-  if (a.kind == Type::Kind::unknown || b.kind == Type::Kind::unknown) return true;
+  if (a.kind == Type::Kind::unknown || b.kind == Type::Kind::unknown || unsure(a) || unsure(b)) return true;
   if (a.is_set != b.is_set) return false;
   if (a.kind != b.kind) return false;
   if (a.kind == Type::Kind::quantity) return a.dimension == b.dimension;
@@ -126,9 +136,8 @@ std::optional<Type> Analyzer::resolve_type(const ast::TypeRef& t) {
   for (Dimension d : {Dimension::mass, Dimension::length, Dimension::force, Dimension::angle, Dimension::time,
                       Dimension::torque})
     candidates.emplace_back(to_string(d));
-  if (auto s = support::closest(t.name.name, candidates))
-    diags_.report(diag::DiagId::sema_unknown_type_suggest, range(t.name), t.name.name, *s);
-  else diags_.report(diag::DiagId::sema_unknown_type, range(t.name), t.name.name);
+  report_unknown(diag::DiagId::sema_unknown_type, diag::DiagId::sema_unknown_type_suggest, range(t.name), t.name.name,
+                 candidates);
   return std::nullopt;
 }
 
@@ -221,12 +230,11 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       const Instance* inst = a.model_.instance(i.name);
       if (type.kind == Type::Kind::object || (type.kind == Type::Kind::unknown && inst)) {
         if (!inst) {
-          auto s = support::closest(i.name, a.names_of_kind("instance"));
-          if (s) a.diags_.report(diag::DiagId::sema_unknown_name_suggest, a.range(i), i.name, *s);
-          else a.diags_.report(diag::DiagId::sema_unknown_name, a.range(i), i.name);
+          a.report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, a.range(i), i.name,
+                           a.names_of_kind("instance"));
           return std::nullopt;
         }
-        if (type.restriction && !inst->has(type.restriction)) {  // `mount : rack` holds racks only
+        if (type.restriction && !inst->has(type.restriction) && !inst->incomplete) {  // `mount : rack` holds racks only
           a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(i), describe(type), "'" + i.name + "'")
               .note(diag::DiagId::note_declared_here, inst->where, inst->name);
           return std::nullopt;
@@ -295,14 +303,17 @@ Type Analyzer::property_type(const Type& of, const std::string& attr, SourceRang
   }
   if (of.restriction) {
     if (const Property* p = of.restriction->find_property(attr)) return p->type;
-    std::vector<std::string> known;
-    for (const Property* p : of.restriction->properties) known.push_back(p->name);
-    if (auto s = support::closest(attr, known))
-      diags_.report(diag::DiagId::sema_unknown_property_suggest, at, of.restriction->name, attr, *s);
-    else diags_.report(diag::DiagId::sema_unknown_property, at, of.restriction->name, attr);
-    return {};
+    if (!of.restriction->incomplete) {
+      report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, at, attr,
+                     names_of(of.restriction->properties), of.restriction->name);
+      return {};
+    }
   }
-  // Statically unknown: the property must exist somewhere; its type is known if it is unique.
+  // Statically unknown, or known only in part: the property must exist somewhere.
+  return property_anywhere(attr, at).value_or(Type{});
+}
+
+std::optional<Type> Analyzer::property_anywhere(const std::string& attr, SourceRange at) {
   std::optional<Type> found;
   bool ambiguous = false;
   for (const Characteristic& c : model_.characteristics) {
@@ -314,15 +325,26 @@ Type Analyzer::property_type(const Type& of, const std::string& attr, SourceRang
     }
   }
   if (!found) {
-    if (auto s = support::closest(attr, all_property_names()))
-      diags_.report(diag::DiagId::sema_no_property_anywhere_suggest, at, attr, *s);
-    else diags_.report(diag::DiagId::sema_no_property_anywhere, at, attr);
-    return {};
+    report_unknown(diag::DiagId::sema_no_property_anywhere, diag::DiagId::sema_no_property_anywhere_suggest, at, attr,
+                   all_property_names());
+    return std::nullopt;
   }
-  if (ambiguous) return {};
+  if (ambiguous) return Type{};
   Type t = *found;
   t.restriction = nullptr;  // which characteristic declares it is not known here
   return t;
+}
+
+void Analyzer::report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
+                                       const std::vector<const Property*>& known) {
+  if (!incomplete) {
+    report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, range(as.name),
+                   as.name.name, names_of(known), owner);
+    return;
+  }
+  // The property may come from the characteristic that is missing: only its value is checked.
+  std::optional<Type> type = property_anywhere(as.name.name, range(as.name));
+  if (type && type->kind != Type::Kind::unknown) (void)convert(as.value, *type);
 }
 
 std::vector<std::string> Analyzer::all_property_names() const {
@@ -359,9 +381,8 @@ Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
       t.path.root.object = inst;
       t.type = Type::object_of(nullptr);
     } else {
-      if (auto s = support::closest(id.name, names_of_kind("instance")))
-        diags_.report(diag::DiagId::sema_unknown_name_suggest, range(id), id.name, *s);
-      else diags_.report(diag::DiagId::sema_unknown_name, range(id), id.name);
+      report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, range(id), id.name,
+                     names_of_kind("instance"));
       t.ok = false;
     }
   }
@@ -369,7 +390,8 @@ Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
 }
 
 bool Analyzer::refers_within(const Typed& operand, const Type& expected) const {
-  if (operand.path.root.kind != Term::Kind::object || !operand.path.attrs.empty() || !operand.path.root.object)
+  if (operand.path.root.kind != Term::Kind::object || !operand.path.attrs.empty() || !operand.path.root.object ||
+      operand.path.root.object->incomplete)
     return true;
   if (expected.kind != Type::Kind::object || expected.is_set || !expected.restriction) return true;
   return operand.path.root.object->has(expected.restriction);
@@ -386,12 +408,16 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx, const Typ
       if (!t.ok) continue;
       if (inst) {  // an object: its own properties are known exactly
         const Property* prop = inst->find_property(attr.name);
+        if (!prop && inst->incomplete) {  // it may come from the characteristic that is missing
+          std::optional<Type> type = property_anywhere(attr.name, range(attr));
+          t.ok = type.has_value();
+          t.type = type.value_or(Type{});
+          inst = nullptr;
+          continue;
+        }
         if (!prop) {
-          std::vector<std::string> known;
-          for (const Property* q : inst->properties) known.push_back(q->name);
-          if (auto s = support::closest(attr.name, known))
-            diags_.report(diag::DiagId::sema_unknown_property_suggest, range(attr), inst->name, attr.name, *s);
-          else diags_.report(diag::DiagId::sema_unknown_property, range(attr), inst->name, attr.name);
+          report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, range(attr),
+                         attr.name, names_of(inst->properties), inst->name);
           t.ok = false;
           continue;
         }
@@ -467,7 +493,7 @@ std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, Sc
   }
   // A symbol against an object reference: the name may be an object declared elsewhere.
   if (rhs.type.kind == Type::Kind::symbol && lhs.type.kind == Type::Kind::object) {
-    diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
+    if (every_import_loaded_) diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
     return std::nullopt;
   }
   if (lhs.type.kind == Type::Kind::symbol && rhs.path.root.kind == Term::Kind::object && rhs.path.attrs.empty()) {
@@ -531,9 +557,8 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
   out.where = range(a);
   const Primitive* p = model_.primitive(a.primitive.name);
   if (!p) {
-    if (auto s = support::closest(a.primitive.name, names_of_kind("primitive")))
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(a.primitive), a.primitive.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_primitive, range(a.primitive), a.primitive.name);
+    report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest,
+                   range(a.primitive), a.primitive.name, names_of_kind("primitive"));
     return out;
   }
   out.primitive = p;
@@ -581,9 +606,8 @@ Emit Analyzer::analyse_emit(const ast::Emit& a) {
   for (const ast::Param& p : a.params) e.params.push_back(p.var.name);
   e.primitive = model_.primitive(a.primitive.name);
   if (!e.primitive) {
-    if (auto s = support::closest(a.primitive.name, names_of_kind("primitive")))
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(a.primitive), a.primitive.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_primitive, range(a.primitive), a.primitive.name);
+    report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest,
+                   range(a.primitive), a.primitive.name, names_of_kind("primitive"));
   } else if (e.params.size() != e.primitive->params.size()) {
     diags_.report(diag::DiagId::sema_arity, range(a.primitive), a.primitive.name,
                   count_of(e.primitive->params.size(), "argument"), e.params.size())
@@ -595,13 +619,10 @@ Emit Analyzer::analyse_emit(const ast::Emit& a) {
 std::vector<const Primitive*> Analyzer::analyse_can(const ast::Can& a) {
   std::vector<const Primitive*> out;
   for (const ast::Identifier& id : a.primitives) {
-    if (const Primitive* p = model_.primitive(id.name)) {
-      out.push_back(p);
-    } else if (auto s = support::closest(id.name, names_of_kind("primitive"))) {
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(id), id.name, *s);
-    } else {
-      diags_.report(diag::DiagId::sema_unknown_primitive, range(id), id.name);
-    }
+    if (const Primitive* p = model_.primitive(id.name)) out.push_back(p);
+    else
+      report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest, range(id),
+                     id.name, names_of_kind("primitive"));
   }
   return out;
 }

@@ -2,6 +2,8 @@
 // unit is reported without losing its object, one error per root cause, variables used once.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 namespace aip::model {
 namespace {
 
+namespace fs = std::filesystem;
 using diag::DiagId;
 using testing::Analysed;
 
@@ -55,6 +58,125 @@ TEST(UnknownUnit, InConditionsAndArgumentsTheOtherSideGivesTheDimension) {
             "4:33: unknown unit 'ft'; the units of length are m, cm, mm, km\n");
   // No type error follows: the quantity's unit is the one mistake.
   EXPECT_EQ(a.diags.error_count(), 3U);
+}
+
+// --- one error per root cause ---------------------------------------------------------------------
+
+constexpr const char* board_characteristics =
+    "characteristic physical-object { mass : mass  held : bool = no }\n"
+    "characteristic pcb : physical-object { depth : length  attached-p : bool = yes }\n"
+    "primitive grasp(O? : physical-object)\n"
+    "primitive push(O? : physical-object, D? : length)\n";
+
+TEST(RootCause, AnUnknownCharacteristicOfAnObjectIsTheOneError) {
+  Analysed a(std::string(board_characteristics) +
+             "object board-7 : pbc {\n"
+             "  mass = 0.4 kg  depth = 0.2 m  attached-p = no  held = no\n"
+             "}\n");
+  EXPECT_EQ(a.messages(), "5:18: unknown characteristic 'pbc'\n");
+  EXPECT_TRUE(a.instance("board-7").incomplete);
+  EXPECT_FALSE(a.characteristic("pcb").incomplete);
+}
+
+TEST(RootCause, WhatDoesNotDependOnTheUnknownCharacteristicIsStillReported) {
+  Analysed a(std::string(board_characteristics) +
+             "object board-7 : pbc { mass = yes  dept = 0.2 m }\n"
+             "object board-8 : pcb { mas = 0.4 kg }\n");
+  // A value against the one type its property has anywhere; a property that no characteristic
+  // declares; and the misspelt property of an object whose characteristics are all known.
+  EXPECT_EQ(a.messages(),
+            "5:18: unknown characteristic 'pbc'\n"
+            "5:31: expected a mass, found 'yes'\n"
+            "5:36: no characteristic declares a property 'dept'; did you mean 'depth'?\n"
+            "6:24: 'board-8' has no property 'mas'; did you mean 'mass'?\n");
+}
+
+TEST(RootCause, AnUnknownBaseLeavesItsHeirsAndTheirUsesUnreported) {
+  Analysed a(std::string(board_characteristics) +
+             "characteristic my-pcb : physical-objet { colour : symbol = green  attached-p = no }\n"
+             "characteristic my-board : my-pcb\n"
+             "on my-pcb push(D?) { subgoals { self.depth = D?  self.held = no  my-pcb.mass < 1 kg } }\n"
+             "object board-7 : my-board { depth = 0.2 m  colour = red }\n"
+             "task seat(B? : my-pcb) {\n"
+             "  preconditions { B?.attached-p = no }\n"
+             "  take : grasp(B?)\n"
+             "  in : push(B?, 0.2 m)\n"
+             "  take [<] in\n"
+             "}\n"
+             "task other(O? : physical-object) { s : seat(O?) }\n"
+             "problem p { init { board-7.held = no } perform seat(board-7) }\n"
+             "problem q { perform grasp(board-7) }\n");
+  EXPECT_EQ(a.messages(),
+            "5:25: unknown characteristic 'physical-objet'; did you mean 'physical-object'?\n");
+  EXPECT_TRUE(a.characteristic("my-pcb").incomplete);
+  EXPECT_TRUE(a.characteristic("my-board").incomplete);
+  EXPECT_TRUE(a.instance("board-7").incomplete);
+  EXPECT_EQ(a.value("board-7", "colour").text, "red");  // what is known is still analysed
+}
+
+TEST(RootCause, AnInheritanceErrorMakesTheCharacteristicIncompleteToo) {
+  Analysed a(
+      "characteristic a : b { x : number }\n"
+      "characteristic b : a { y : number }\n"
+      "object o : a { y = 1  x = 2 }\n");
+  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_inheritance_cycle"}));
+  EXPECT_TRUE(a.instance("o").incomplete);
+}
+
+TEST(RootCause, APerformWhoseCallHasAnErrorIsStillAPerform) {
+  Analysed a(std::string(board_characteristics) + "object b : pcb\nproblem p { perform grap(b) }\n");
+  EXPECT_EQ(a.messages(), "6:21: unknown task or primitive 'grap'; did you mean 'grasp'?\n");
+}
+
+/// Files in a fresh folder, removed afterwards.
+class RootCauseFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::path(::testing::TempDir()) / (std::string("aip-root-cause-") + info->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(root_ / name) << text;
+    return (root_ / name).string();
+  }
+  fs::path root_;
+};
+
+TEST_F(RootCauseFiles, AMissingModuleIsTheOneErrorForTheNamesItMightDeclare) {
+  write("lib.aip", board_characteristics);
+  std::string main = write("main.aip",
+                           "import \"lib\"\n"
+                           "import \"tasks\"\n"
+                           "characteristic my-pcb : replaceable-object { colour : symbol }\n"
+                           "object board-7 : pcb { mass = 0.4 kg  slot = slot-3  colour = red }\n"
+                           "task swap(Old? : removable) {\n"
+                           "  preconditions { Old?.attached-to = Slot?  Slot?.cover = open }\n"
+                           "  r : replace(Old?)\n"
+                           "  g : grasp(Old?)\n"
+                           "  s : stow(Old?, Slot?)\n"
+                           "  g [<] r\n"
+                           "  g [<] x\n"
+                           "}\n"
+                           "on pcb lift(D?) { }\n"
+                           "problem p { perform swap(board-7)  agents { puma } }\n");
+  Analysed a(std::vector<std::string>{main}, SemaOptions{});
+  // What a missing module might declare is not reported; what none could is: a property of a
+  // characteristic whose bases are all known, and a subtask label.
+  EXPECT_EQ(a.messages(),
+            "2:8: cannot find module 'tasks'\n"
+            "  2:8: note: searched " + root_.string() + "\n"
+            "4:39: 'board-7' has no property 'slot'\n"
+            "4:54: 'board-7' has no property 'colour'\n"
+            "11:9: task 'swap' has no subtask 'x'; did you mean 'r'?\n");
+}
+
+TEST_F(RootCauseFiles, WithEveryModuleFoundUnknownNamesAreReported) {
+  std::string main = write("main.aip", "object board-7 : pcb\nproblem p { perform swap(board-7) }\n");
+  Analysed a(std::vector<std::string>{main}, SemaOptions{});
+  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_unknown_characteristic", "sema_unknown_callable"}));
 }
 
 }  // namespace
