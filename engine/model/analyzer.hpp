@@ -25,6 +25,9 @@ namespace ast = grammar::ast;
 /// `n` and the noun, singular or plural: "1 argument", "2 arguments".
 [[nodiscard]] std::string count_of(std::size_t n, const std::string& noun);
 
+/// The names of `properties`, in order.
+[[nodiscard]] std::vector<std::string> names_of(const std::vector<const Property*>& properties);
+
 /// How names in conditions are read in one scope.
 struct ScopeContext {
   Scope* scope = nullptr;
@@ -74,6 +77,13 @@ class Analyzer {
   void resolve_properties(Characteristic& c);
   void analyse_members(Characteristic& c, const ast::Characteristic& a);
   std::vector<const Property*> visible_properties(const std::vector<const Characteristic*>& linearization) const;
+  /// A property of something whose characteristics are not known exactly: some characteristic must
+  /// declare it. Its type if that is unique, else unknown; nullopt (after reporting) if none does.
+  std::optional<Type> property_anywhere(const std::string& attr, SourceRange at);
+  /// `name = value` for a property `owner` does not have: an error, unless `owner` is incomplete
+  /// and some characteristic declares the property (then the value is checked against its type).
+  void report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
+                               const std::vector<const Property*>& known);
 
   // --- values.cpp: types, values, conditions ------------------------------------------------------------
   std::optional<Type> resolve_type(const ast::TypeRef& t);
@@ -89,13 +99,6 @@ class Analyzer {
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);
   void analyse_block(const ast::Block& b, Conditions& into, ScopeContext& ctx);
   Type property_type(const Type& of, const std::string& attr, SourceRange at, const std::string& shown);
-  /// A property of something whose characteristics are not known exactly: some characteristic must
-  /// declare it. Its type if that is unique, else unknown; nullopt (after reporting) if none does.
-  std::optional<Type> property_anywhere(const std::string& attr, SourceRange at);
-  /// `name = value` for a property `owner` does not have: an error, unless `owner` is incomplete
-  /// and some characteristic declares the property (then the value is checked against its type).
-  void report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
-                               const std::vector<const Property*>& known);
   /// Records what a variable is known to be; false (after reporting) if it was known otherwise.
   bool note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at);
   Constraint analyse_constraint(const Characteristic& owner, const ast::Constraint& a);

@@ -49,12 +49,6 @@ std::string describe(const ast::Operand& v) {
 /// is not known exactly, so no relation with another characteristic is denied.
 bool unsure(const Type& t) { return t.kind == Type::Kind::object && t.restriction && t.restriction->incomplete; }
 
-std::vector<std::string> names_of(const std::vector<const Property*>& properties) {
-  std::vector<std::string> out;
-  for (const Property* p : properties) out.push_back(p->name);
-  return out;
-}
-
 /// True if every value of `narrow` is a value of `wide`.
 bool narrows(const Type& narrow, const Type& wide) {
   if (wide.kind == Type::Kind::unknown || unsure(narrow) || unsure(wide)) return true;
@@ -311,47 +305,6 @@ Type Analyzer::property_type(const Type& of, const std::string& attr, SourceRang
   }
   // Statically unknown, or known only in part: the property must exist somewhere.
   return property_anywhere(attr, at).value_or(Type{});
-}
-
-std::optional<Type> Analyzer::property_anywhere(const std::string& attr, SourceRange at) {
-  std::optional<Type> found;
-  bool ambiguous = false;
-  for (const Characteristic& c : model_.characteristics) {
-    for (const Property& p : c.own_properties) {
-      if (p.name != attr) continue;
-      if (found && !(found->kind == p.type.kind && found->dimension == p.type.dimension && found->is_set == p.type.is_set))
-        ambiguous = true;
-      if (!found) found = p.type;
-    }
-  }
-  if (!found) {
-    report_unknown(diag::DiagId::sema_no_property_anywhere, diag::DiagId::sema_no_property_anywhere_suggest, at, attr,
-                   all_property_names());
-    return std::nullopt;
-  }
-  if (ambiguous) return Type{};
-  Type t = *found;
-  t.restriction = nullptr;  // which characteristic declares it is not known here
-  return t;
-}
-
-void Analyzer::report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
-                                       const std::vector<const Property*>& known) {
-  if (!incomplete) {
-    report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, range(as.name),
-                   as.name.name, names_of(known), owner);
-    return;
-  }
-  // The property may come from the characteristic that is missing: only its value is checked.
-  std::optional<Type> type = property_anywhere(as.name.name, range(as.name));
-  if (type && type->kind != Type::Kind::unknown) (void)convert(as.value, *type);
-}
-
-std::vector<std::string> Analyzer::all_property_names() const {
-  std::set<std::string> names;
-  for (const Characteristic& c : model_.characteristics)
-    for (const Property& p : c.own_properties) names.insert(p.name);
-  return {names.begin(), names.end()};
 }
 
 Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
