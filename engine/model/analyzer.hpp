@@ -28,6 +28,12 @@ namespace ast = grammar::ast;
 /// The names of `properties`, in order.
 [[nodiscard]] std::vector<std::string> names_of(const std::vector<const Property*>& properties);
 
+/// A subtask's call as written, and whether it was analysed without an error.
+struct WrittenCall {
+  const ast::Call* call;
+  bool ok;
+};
+
 /// How names in conditions are read in one scope.
 struct ScopeContext {
   Scope* scope = nullptr;
@@ -111,6 +117,10 @@ class Analyzer {
   std::optional<Subtask> analyse_call(const ast::Call& call, const std::string& label, ScopeContext& ctx);
   void analyse_links(Task& t, const std::vector<const ast::Link*>& links, SourceRange name_at);
   void check_recursion();
+  /// Warns at a variable written once in a scope (a task, a constraint; docs/language.md,
+  /// "Diagnostics"): it binds nothing, so any value will do, which is seldom what was meant.
+  void warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+                        const std::vector<WrittenCall>& calls, const std::string& scope);
 
   // --- helpers ---------------------------------------------------------------------------------------------
   /// The text a node covers, without the blanks and comments the parser skipped after it.

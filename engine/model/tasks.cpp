@@ -24,7 +24,92 @@ bool accepts(const Type& param, const Type& arg) {
   return true;
 }
 
+/// Where one variable of a scope is written, in the order written.
+struct Occurrences {
+  std::vector<const ast::Variable*> at;
+  bool bound = false;    ///< a parameter, or introduced with a type (`New? : part`)
+  bool in_call = false;  ///< written in a subtask's arguments
+  bool in_error = false;  ///< written in a call that has an error, which is reported first
+};
+using Uses = std::map<std::string, Occurrences>;
+
+void count(const ast::Variable& v, Uses& uses, bool in_call) {
+  Occurrences& o = uses[v.name];
+  o.at.push_back(&v);
+  o.in_call = o.in_call || in_call;
+}
+
+void count(const ast::Operand& operand, Uses& uses, bool in_call) {
+  if (const auto* v = boost::get<ast::Variable>(&operand)) {
+    count(*v, uses, in_call);
+  } else if (const auto* p = boost::get<ast::Path>(&operand)) {
+    if (const auto* root = boost::get<ast::Variable>(&p->root)) count(*root, uses, in_call);
+  } else if (const auto* set = boost::get<ast::SetLit>(&operand)) {
+    for (const ast::Scalar& item : set->items)
+      if (const auto* var = boost::get<ast::Variable>(&item)) count(*var, uses, in_call);
+  }
+}
+
 }  // namespace
+
+void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+                                const std::vector<WrittenCall>& calls, const std::string& scope) {
+  Uses uses;
+  for (const ast::Param& p : params) {
+    count(p.var, uses, false);
+    uses[p.var.name].bound = true;  // the caller binds it; unused, it changes nothing
+  }
+  for (const ast::Block* b : blocks)
+    for (const ast::Condition& c : b->conditions) {
+      count(c.lhs, uses, false);
+      count(c.rhs, uses, false);
+    }
+  for (const WrittenCall& c : calls)
+    for (const ast::Arg& arg : c.call->args) {
+      count(arg.value, uses, true);
+      const auto* v = boost::get<ast::Variable>(&arg.value);
+      if (v && arg.type) uses[v->name].bound = true;  // a new object the planner is to choose
+      if (v && !c.ok) uses[v->name].in_error = true;
+    }
+  std::vector<std::string> names;
+  for (const auto& [name, o] : uses) names.push_back(name);
+  auto single = [&](const std::string& name) {
+    const Occurrences& o = uses.at(name);
+    return o.at.size() == 1 && !o.bound;
+  };
+  // The variable a single use is likely a misspelling of: near it, and sharing more than it
+  // differs in (`Bn?` and `Bin?`, not `X?` and `D?`).
+  std::map<std::string, std::string> meant;
+  for (const std::string& name : names) {
+    if (!single(name)) continue;
+    auto s = support::closest(name, names);
+    if (s && support::edit_distance(name, *s) < std::min(name.size(), s->size())) meant[name] = *s;
+  }
+  for (const std::string& name : names) {
+    const Occurrences& o = uses.at(name);
+    // Written once in a condition, a variable states that some value exists (`O?.mount = M?`):
+    // it is a likely mistake only beside a variable it is near. A subtask's argument is the
+    // planner's to choose, and means it only with a type.
+    if (!single(name) || o.in_error || (!o.in_call && !meant.count(name))) continue;
+    const ast::Variable& at = *uses.at(name).at.front();
+    // Two single uses that are near each other are one mistake: it is reported at the later one.
+    bool later_one_reported = std::any_of(meant.begin(), meant.end(), [&](const auto& m) {
+      return m.second == name && single(m.first) && uses.at(m.first).at.front()->begin > at.begin;
+    });
+    if (later_one_reported) continue;
+    auto it = meant.find(name);
+    if (it == meant.end()) {
+      auto b = diags_.report(diag::DiagId::sema_single_use, range(at), name, scope);
+      if (uses.at(name).in_call) b.note(diag::DiagId::note_single_use_typed, range(at), name);
+      continue;
+    }
+    const Occurrences& other = uses.at(it->second);
+    auto b = diags_.report(diag::DiagId::sema_single_use_suggest, range(at), name, scope, it->second);
+    bool parameter = std::any_of(params.begin(), params.end(), [&](const ast::Param& p) { return p.var.name == it->second; });
+    if (parameter) b.note(diag::DiagId::note_declared_here, range(*other.at.front()), it->second + "?");
+    else b.note(diag::DiagId::note_variable_used_here, range(*other.at.front()), it->second);
+  }
+}
 
 std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::string& label, ScopeContext& ctx) {
   Subtask s;
@@ -109,12 +194,16 @@ void Analyzer::analyse_task_params(Task& t, const ast::Task& a) { t.params = ana
 void Analyzer::analyse_task(Task& t, const ast::Task& a) {
   ScopeContext ctx{&t.scope, nullptr, false};
   std::vector<const ast::Link*> links;
+  std::vector<const ast::Block*> blocks;
+  std::vector<WrittenCall> calls;
   std::map<std::string, SourceRange> labels;
   for (const ast::TaskMember& m : a.members) {
     if (const auto* b = boost::get<ast::Block>(&m)) {
+      blocks.push_back(b);
       analyse_block(*b, t.conditions, ctx);
     } else if (const auto* s = boost::get<ast::Subtask>(&m)) {
       auto [it, fresh] = labels.try_emplace(s->label.name, range(s->label));
+      calls.push_back({&s->call, false});  // ok once analysed without an error
       if (!fresh) {
         diags_.report(diag::DiagId::sema_duplicate_label, range(s->label), s->label.name, t.name)
             .note(diag::DiagId::note_previous_definition, it->second, s->label.name);
@@ -122,6 +211,7 @@ void Analyzer::analyse_task(Task& t, const ast::Task& a) {
       }
       t.network.add_node(s->label.name, range(s->label));
       if (auto sub = analyse_call(s->call, s->label.name, ctx)) {
+        calls.back().ok = true;
         sub->where = range(*s);
         t.subtasks.push_back(std::move(*sub));
       } else {
@@ -135,6 +225,7 @@ void Analyzer::analyse_task(Task& t, const ast::Task& a) {
     }
   }
   analyse_links(t, links, range(a.name));
+  warn_single_uses(a.params, blocks, calls, "task '" + t.name + "'");
 }
 
 void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links, SourceRange name_at) {

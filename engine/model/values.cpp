@@ -547,7 +547,12 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
     out.params.push_back(given[g++].var);
   }
   ScopeContext ctx{&out.scope, &owner, true};
-  for (const ast::Block& b : a.blocks) analyse_block(b, out.conditions, ctx);
+  std::vector<const ast::Block*> blocks;
+  for (const ast::Block& b : a.blocks) {
+    blocks.push_back(&b);
+    analyse_block(b, out.conditions, ctx);
+  }
+  warn_single_uses(a.params, blocks, {}, "the constraint of '" + owner.name + "' on '" + p->name + "'");
   return out;
 }
 

@@ -179,5 +179,114 @@ TEST_F(RootCauseFiles, WithEveryModuleFoundUnknownNamesAreReported) {
   EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_unknown_characteristic", "sema_unknown_callable"}));
 }
 
+// --- variables used once ------------------------------------------------------------------------------
+
+constexpr const char* discard_world =
+    "characteristic location\n"
+    "characteristic part { discard : location  spares : location }\n"
+    "primitive carry-to(O? : part, P? : location)\n"
+    "primitive release(O? : part)\n"
+    "primitive grasp(O? : part)\n";
+
+TEST(SingleUse, AMisspeltVariableSuggestsTheBoundOneWithANoteAtIt) {
+  Analysed a(std::string(discard_world) +
+             "task discard(Old? : part) {\n"
+             "  preconditions { Old?.discard = Bin? }\n"
+             "  bring  : carry-to(Old?, Bn?)\n"
+             "  let-go : release(Old?)\n"
+             "  bring [<, m] let-go\n"
+             "}\n");
+  // One warning for the pair: `Bin?` is written once too, but the two are one mistake.
+  EXPECT_EQ(a.messages(),
+            "8:27: 'Bn?' is used only once in task 'discard'; did you mean 'Bin?'?\n"
+            "  7:34: note: 'Bin?' is used here\n");
+  const diag::Diagnostic& d = a.only();
+  EXPECT_EQ(d.id, DiagId::sema_single_use_suggest);
+  EXPECT_EQ(d.severity, diag::Severity::warning);
+  EXPECT_EQ(a.text(d.range), "Bn?");
+  EXPECT_EQ(a.text(d.notes[0].range), "Bin?");
+  EXPECT_FALSE(a.diags.has_errors());
+}
+
+TEST(SingleUse, TheLaterOfTwoNearSingleUsesIsTheOneReported) {
+  Analysed a(std::string(discard_world) +
+             "task discard(Old? : part) {\n"
+             "  preconditions { Old?.discard = Bn? }\n"
+             "  bring : carry-to(Old?, Bin?)\n"
+             "}\n");
+  EXPECT_EQ(a.messages(),
+            "8:26: 'Bin?' is used only once in task 'discard'; did you mean 'Bn?'?\n"
+            "  7:34: note: 'Bn?' is used here\n");
+}
+
+TEST(SingleUse, AParameterIsSuggestedWithANoteAtItsDeclaration) {
+  Analysed a(std::string(discard_world) +
+             "task stow(Old? : part) {\n"
+             "  preconditions { Old?.discard = Bin? }\n"
+             "  bring : carry-to(Od?, Bin?)\n"
+             "}\n");
+  EXPECT_EQ(a.messages(),
+            "8:20: 'Od?' is used only once in task 'stow'; did you mean 'Old?'?\n"
+            "  6:11: note: 'Old?' declared here\n");
+}
+
+TEST(SingleUse, AnUntypedArgumentWrittenOnceIsTheOnlyUseThatWarnsWithoutANearName) {
+  Analysed a(std::string(discard_world) +
+             "task bring(O? : part) {\n"
+             "  preconditions { O?.spares = Store? }\n"  // some value exists: not a mistake
+             "  go : carry-to(O?, Place?)\n"
+             "}\n");
+  EXPECT_EQ(a.messages(),
+            "8:21: 'Place?' is used only once in task 'bring': nothing else binds it, so any value will do\n"
+            "  8:21: note: if the planner is to choose it, give it a type where it is introduced: 'Place? : TYPE'\n");
+}
+
+TEST(SingleUse, WhatIsMeantToBeWrittenOnceDoesNotWarn) {
+  // A parameter the body does not use, a new object introduced with its type, a condition that
+  // some value exists, and the argument of a call that has an error of its own.
+  Analysed a(std::string(discard_world) +
+             "task fetch-any(Unused? : part) {\n"
+             "  preconditions { Unused?.spares = Somewhere? }\n"
+             "  take : grasp(New? : part)\n"
+             "  lose : relese(Other?)\n"
+             "}\n");
+  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_unknown_callable_suggest"})) << a.messages();
+}
+
+TEST(SingleUse, SingleLettersAreNotNearEachOther) {
+  Analysed a(std::string(discard_world) +
+             "task t(O? : part) { preconditions { O?.spares = S?  O?.discard = D? } g : grasp(O?) }\n");
+  EXPECT_EQ(a.messages(), "");
+}
+
+TEST(SingleUse, InAConstraint) {
+  Analysed a(std::string(discard_world) +
+             "characteristic box : part { depth : location }\n"
+             "on box carry-to(Place?) {\n"
+             "  subgoals { self.depth = Plase?   self.spares = Anywhere? }\n"
+             "  main-effects { self.discard = Place? }\n"
+             "}\n"
+             "on box grasp() { subgoals { self.spares = Spare?  self.discard = Spares? } }\n");
+  EXPECT_EQ(a.messages(),
+            "8:27: 'Plase?' is used only once in the constraint of 'box' on 'carry-to'; did you mean 'Place?'?\n"
+            "  7:17: note: 'Place?' declared here\n"
+            "11:66: 'Spares?' is used only once in the constraint of 'box' on 'grasp'; did you mean 'Spare?'?\n"
+            "  11:43: note: 'Spare?' is used here\n");
+}
+
+// The rule was chosen so that nothing shipped warns: every warning there would be a false one.
+TEST(SingleUse, NoShippedFileWarns) {
+  for (const char* file : {"stdlib/primitives.aip", "stdlib/objects.aip", "stdlib/agents.aip", "stdlib/tasks.aip",
+                           "agents/puma-560.aip", "agents/dual-arm-robot.aip", "agents/dexterous-robot.aip",
+                           "agents/crew.aip", "agents/simulator.aip", "examples/replace-pcb.aip",
+                           "examples/replace-pump.aip", "examples/change-filter.aip", "examples/swap-oru.aip",
+                           "docs/tutorial/lamp.aip", "docs/tutorial/bench-arm.aip"}) {
+    SemaOptions options;
+    options.include_dirs = {AIP_SOURCE_DIR};
+    Analysed a(std::vector<std::string>{std::string(AIP_SOURCE_DIR) + "/" + file}, options);
+    EXPECT_EQ(a.messages(), "") << file;
+  }
+}
+
 }  // namespace
 }  // namespace aip::model
