@@ -13,6 +13,7 @@
 #include "aip/model/model.hpp"
 #include "aip/model/modules.hpp"
 #include "aip/model/sema.hpp"
+#include "aip/support/suggest.hpp"
 
 namespace aip::model::detail {
 
@@ -23,6 +24,15 @@ namespace ast = grammar::ast;
 
 /// `n` and the noun, singular or plural: "1 argument", "2 arguments".
 [[nodiscard]] std::string count_of(std::size_t n, const std::string& noun);
+
+/// The names of `properties`, in order.
+[[nodiscard]] std::vector<std::string> names_of(const std::vector<const Property*>& properties);
+
+/// A subtask's call as written, and whether it was analysed without an error.
+struct WrittenCall {
+  const ast::Call* call;
+  bool ok;
+};
 
 /// How names in conditions are read in one scope.
 struct ScopeContext {
@@ -44,7 +54,9 @@ class Analyzer {
            const SemaOptions& options)
       : model_(model), sources_(sources), diags_(diags), options_(options) {}
 
-  void run(std::vector<LoadedFile>& files);
+  /// `every_import_loaded` is false if a file or an import could not be read: a name the
+  /// analyser cannot find may be declared there, so it is not reported.
+  void run(std::vector<LoadedFile>& files, bool every_import_loaded = true);
 
  private:
   // --- declare.cpp: names, primitives, instances, problems --------------------------------------------
@@ -71,12 +83,23 @@ class Analyzer {
   void resolve_properties(Characteristic& c);
   void analyse_members(Characteristic& c, const ast::Characteristic& a);
   std::vector<const Property*> visible_properties(const std::vector<const Characteristic*>& linearization) const;
+  /// A property of something whose characteristics are not known exactly: some characteristic must
+  /// declare it. Its type if that is unique, else unknown; nullopt (after reporting) if none does.
+  std::optional<Type> property_anywhere(const std::string& attr, SourceRange at);
+  /// `name = value` for a property `owner` does not have: an error, unless `owner` is incomplete
+  /// and some characteristic declares the property (then the value is checked against its type).
+  void report_unknown_property(const std::string& owner, bool incomplete, const ast::Assignment& as,
+                               const std::vector<const Property*>& known);
 
   // --- values.cpp: types, values, conditions ------------------------------------------------------------
   std::optional<Type> resolve_type(const ast::TypeRef& t);
   std::optional<Value> convert(const ast::Operand& v, const Type& type);
   std::optional<Value> convert_scalar(const ast::Scalar& v, const Type& type);
-  Typed type_operand(const ast::Operand& v, ScopeContext& ctx);
+  /// `hint` is the type the operand is expected to have, where known: it only chooses the units an
+  /// unknown unit is compared with.
+  Typed type_operand(const ast::Operand& v, ScopeContext& ctx, const Type& hint = {});
+  /// Reports the unit of `q`, which is no unit, with the units of what `expected` measures.
+  void report_unknown_unit(const ast::Quantity& q, const Type& expected);
   Typed type_root(const ast::PathRoot& root, ScopeContext& ctx);
   bool refers_within(const Typed& operand, const Type& expected) const;
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);
@@ -94,6 +117,10 @@ class Analyzer {
   std::optional<Subtask> analyse_call(const ast::Call& call, const std::string& label, ScopeContext& ctx);
   void analyse_links(Task& t, const std::vector<const ast::Link*>& links, SourceRange name_at);
   void check_recursion();
+  /// Warns at a variable written once in a scope (a task, a constraint; docs/language.md,
+  /// "Diagnostics"): it binds nothing, so any value will do, which is seldom what was meant.
+  void warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+                        const std::vector<WrittenCall>& calls, const std::string& scope);
 
   // --- helpers ---------------------------------------------------------------------------------------------
   /// The text a node covers, without the blanks and comments the parser skipped after it.
@@ -104,6 +131,25 @@ class Analyzer {
     if (where.valid()) b.note(id, where, std::forward<Args>(args)...);
   }
   std::vector<std::string> names_of_kind(const std::string& kind) const;
+  /// Reports `name`, which is not found, with the nearest of `candidates` if one is close (`suggest`,
+  /// else `plain`); `owner…` come before the name in the message. Nothing is reported when a file
+  /// could not be read: the name may be declared there.
+  template <typename... Owner>
+  void report_unknown(diag::DiagId plain, diag::DiagId suggest, SourceRange at, const std::string& name,
+                      const std::vector<std::string>& candidates, const Owner&... owner) {
+    if (every_import_loaded_) report_nearest(plain, suggest, at, name, candidates, owner...);
+  }
+  /// The same, whatever was read: for what no other file can declare (a label, a property of a
+  /// characteristic whose bases are all known).
+  template <typename... Owner>
+  void report_nearest(diag::DiagId plain, diag::DiagId suggest, SourceRange at, const std::string& name,
+                      const std::vector<std::string>& candidates, const Owner&... owner) {
+    if (auto s = support::closest(name, candidates)) diags_.report(suggest, at, owner..., name, *s);
+    else diags_.report(plain, at, owner..., name);
+  }
+  /// Reports an unknown characteristic among the bases of `heir` (or its characteristics, for an
+  /// object), which is then incomplete.
+  void report_unknown_base(const ast::Identifier& id, bool& heir_incomplete);
   std::vector<std::string> all_property_names() const;
   std::vector<Param> analyse_params(const std::vector<ast::Param>& params, Scope* scope);
 
@@ -135,6 +181,7 @@ class Analyzer {
   std::unordered_map<const Characteristic*, int> linearize_state_;  ///< 1: in progress, 2: done
   std::set<const Characteristic*> cut_;  ///< linearisations left at {c, entity} after an error
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
+  bool every_import_loaded_ = true;
 };
 
 }  // namespace aip::model::detail

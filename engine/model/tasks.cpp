@@ -14,6 +14,9 @@ namespace {
 
 bool accepts(const Type& param, const Type& arg) {
   if (param.kind == Type::Kind::unknown || arg.kind == Type::Kind::unknown) return true;
+  // A characteristic whose inheritance had an error may derive from more than is known.
+  if ((param.restriction && param.restriction->incomplete) || (arg.restriction && arg.restriction->incomplete))
+    return true;
   if (param.kind != arg.kind || param.is_set != arg.is_set) return false;
   if (param.kind == Type::Kind::quantity) return param.dimension == arg.dimension;
   if (param.kind == Type::Kind::object && param.restriction && arg.restriction)
@@ -21,7 +24,92 @@ bool accepts(const Type& param, const Type& arg) {
   return true;
 }
 
+/// Where one variable of a scope is written, in the order written.
+struct Occurrences {
+  std::vector<const ast::Variable*> at;
+  bool bound = false;    ///< a parameter, or introduced with a type (`New? : part`)
+  bool in_call = false;  ///< written in a subtask's arguments
+  bool in_error = false;  ///< written in a call that has an error, which is reported first
+};
+using Uses = std::map<std::string, Occurrences>;
+
+void count(const ast::Variable& v, Uses& uses, bool in_call) {
+  Occurrences& o = uses[v.name];
+  o.at.push_back(&v);
+  o.in_call = o.in_call || in_call;
+}
+
+void count(const ast::Operand& operand, Uses& uses, bool in_call) {
+  if (const auto* v = boost::get<ast::Variable>(&operand)) {
+    count(*v, uses, in_call);
+  } else if (const auto* p = boost::get<ast::Path>(&operand)) {
+    if (const auto* root = boost::get<ast::Variable>(&p->root)) count(*root, uses, in_call);
+  } else if (const auto* set = boost::get<ast::SetLit>(&operand)) {
+    for (const ast::Scalar& item : set->items)
+      if (const auto* var = boost::get<ast::Variable>(&item)) count(*var, uses, in_call);
+  }
+}
+
 }  // namespace
+
+void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+                                const std::vector<WrittenCall>& calls, const std::string& scope) {
+  Uses uses;
+  for (const ast::Param& p : params) {
+    count(p.var, uses, false);
+    uses[p.var.name].bound = true;  // the caller binds it; unused, it changes nothing
+  }
+  for (const ast::Block* b : blocks)
+    for (const ast::Condition& c : b->conditions) {
+      count(c.lhs, uses, false);
+      count(c.rhs, uses, false);
+    }
+  for (const WrittenCall& c : calls)
+    for (const ast::Arg& arg : c.call->args) {
+      count(arg.value, uses, true);
+      const auto* v = boost::get<ast::Variable>(&arg.value);
+      if (v && arg.type) uses[v->name].bound = true;  // a new object the planner is to choose
+      if (v && !c.ok) uses[v->name].in_error = true;
+    }
+  std::vector<std::string> names;
+  for (const auto& [name, o] : uses) names.push_back(name);
+  auto single = [&](const std::string& name) {
+    const Occurrences& o = uses.at(name);
+    return o.at.size() == 1 && !o.bound;
+  };
+  // The variable a single use is likely a misspelling of: near it, and sharing more than it
+  // differs in (`Bn?` and `Bin?`, not `X?` and `D?`).
+  std::map<std::string, std::string> meant;
+  for (const std::string& name : names) {
+    if (!single(name)) continue;
+    auto s = support::closest(name, names);
+    if (s && support::edit_distance(name, *s) < std::min(name.size(), s->size())) meant[name] = *s;
+  }
+  for (const std::string& name : names) {
+    const Occurrences& o = uses.at(name);
+    // Written once in a condition, a variable states that some value exists (`O?.mount = M?`):
+    // it is a likely mistake only beside a variable it is near. A subtask's argument is the
+    // planner's to choose, and means it only with a type.
+    if (!single(name) || o.in_error || (!o.in_call && !meant.count(name))) continue;
+    const ast::Variable& at = *uses.at(name).at.front();
+    // Two single uses that are near each other are one mistake: it is reported at the later one.
+    bool later_one_reported = std::any_of(meant.begin(), meant.end(), [&](const auto& m) {
+      return m.second == name && single(m.first) && uses.at(m.first).at.front()->begin > at.begin;
+    });
+    if (later_one_reported) continue;
+    auto it = meant.find(name);
+    if (it == meant.end()) {
+      auto b = diags_.report(diag::DiagId::sema_single_use, range(at), name, scope);
+      if (uses.at(name).in_call) b.note(diag::DiagId::note_single_use_typed, range(at), name);
+      continue;
+    }
+    const Occurrences& other = uses.at(it->second);
+    auto b = diags_.report(diag::DiagId::sema_single_use_suggest, range(at), name, scope, it->second);
+    bool parameter = std::any_of(params.begin(), params.end(), [&](const ast::Param& p) { return p.var.name == it->second; });
+    if (parameter) b.note(diag::DiagId::note_declared_here, range(*other.at.front()), it->second + "?");
+    else b.note(diag::DiagId::note_variable_used_here, range(*other.at.front()), it->second);
+  }
+}
 
 std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::string& label, ScopeContext& ctx) {
   Subtask s;
@@ -38,9 +126,8 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
     params = &t->params;
     declared = t->where;
   } else {
-    if (auto sug = support::closest(call.name.name, names_of_kind("callable")))
-      diags_.report(diag::DiagId::sema_unknown_callable_suggest, range(call.name), call.name.name, *sug);
-    else diags_.report(diag::DiagId::sema_unknown_callable, range(call.name), call.name.name);
+    report_unknown(diag::DiagId::sema_unknown_callable, diag::DiagId::sema_unknown_callable_suggest, range(call.name),
+                   call.name.name, names_of_kind("callable"));
     return std::nullopt;
   }
   if (params->size() != call.args.size()) {
@@ -65,13 +152,12 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
     // A name where an object is expected is an unknown object, as in conditions, not a symbol.
     const auto* name = boost::get<ast::Identifier>(&arg.value);
     if (name && param.type.kind == Type::Kind::object && !model_.instance(name->name)) {
-      if (auto sug = support::closest(name->name, names_of_kind("instance")))
-        diags_.report(diag::DiagId::sema_unknown_name_suggest, range(*name), name->name, *sug);
-      else diags_.report(diag::DiagId::sema_unknown_name, range(*name), name->name);
+      report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, range(*name), name->name,
+                     names_of_kind("instance"));
       ok = false;
       continue;
     }
-    Typed typed = type_operand(arg.value, ctx);
+    Typed typed = type_operand(arg.value, ctx, param.type);
     if (!typed.ok) {
       ok = false;
       continue;
@@ -84,7 +170,7 @@ std::optional<Subtask> Analyzer::analyse_call(const ast::Call& call, const std::
       typed.type = ctx.scope->at(typed.path.root.variable).type;
     }
     if (typed.path.root.kind == Term::Kind::object && typed.path.attrs.empty() && param.type.restriction &&
-        !typed.path.root.object->has(param.type.restriction)) {
+        !typed.path.root.object->has(param.type.restriction) && !typed.path.root.object->incomplete) {
       diags_.report(diag::DiagId::sema_type_mismatch, typed.path.where, "a " + param.type.restriction->name,
                     "'" + typed.path.root.object->name + "'")
           .note(diag::DiagId::note_declared_here, typed.path.root.object->where, typed.path.root.object->name);
@@ -108,12 +194,16 @@ void Analyzer::analyse_task_params(Task& t, const ast::Task& a) { t.params = ana
 void Analyzer::analyse_task(Task& t, const ast::Task& a) {
   ScopeContext ctx{&t.scope, nullptr, false};
   std::vector<const ast::Link*> links;
+  std::vector<const ast::Block*> blocks;
+  std::vector<WrittenCall> calls;
   std::map<std::string, SourceRange> labels;
   for (const ast::TaskMember& m : a.members) {
     if (const auto* b = boost::get<ast::Block>(&m)) {
+      blocks.push_back(b);
       analyse_block(*b, t.conditions, ctx);
     } else if (const auto* s = boost::get<ast::Subtask>(&m)) {
       auto [it, fresh] = labels.try_emplace(s->label.name, range(s->label));
+      calls.push_back({&s->call, false});  // ok once analysed without an error
       if (!fresh) {
         diags_.report(diag::DiagId::sema_duplicate_label, range(s->label), s->label.name, t.name)
             .note(diag::DiagId::note_previous_definition, it->second, s->label.name);
@@ -121,6 +211,7 @@ void Analyzer::analyse_task(Task& t, const ast::Task& a) {
       }
       t.network.add_node(s->label.name, range(s->label));
       if (auto sub = analyse_call(s->call, s->label.name, ctx)) {
+        calls.back().ok = true;
         sub->where = range(*s);
         t.subtasks.push_back(std::move(*sub));
       } else {
@@ -134,6 +225,7 @@ void Analyzer::analyse_task(Task& t, const ast::Task& a) {
     }
   }
   analyse_links(t, links, range(a.name));
+  warn_single_uses(a.params, blocks, calls, "task '" + t.name + "'");
 }
 
 void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links, SourceRange name_at) {
@@ -141,9 +233,8 @@ void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links
   for (const Subtask& s : t.subtasks) labels.push_back(s.label);
   auto node = [&](const ast::Identifier& id) -> std::optional<temporal::NodeId> {
     if (auto n = t.network.find(id.name)) return n;
-    if (auto s = support::closest(id.name, labels))
-      diags_.report(diag::DiagId::sema_unknown_label_suggest, range(id), t.name, id.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_label, range(id), t.name, id.name);
+    report_nearest(diag::DiagId::sema_unknown_label, diag::DiagId::sema_unknown_label_suggest, range(id), id.name, labels,
+                   t.name);
     return std::nullopt;
   };
   for (const ast::Link* l : links) {

@@ -45,9 +45,13 @@ std::string describe(const ast::Operand& v) {
   return v.apply_visitor(V{});
 }
 
+/// True for a reference to a characteristic whose inheritance had an error: what it derives from
+/// is not known exactly, so no relation with another characteristic is denied.
+bool unsure(const Type& t) { return t.kind == Type::Kind::object && t.restriction && t.restriction->incomplete; }
+
 /// True if every value of `narrow` is a value of `wide`.
 bool narrows(const Type& narrow, const Type& wide) {
-  if (wide.kind == Type::Kind::unknown) return true;
+  if (wide.kind == Type::Kind::unknown || unsure(narrow) || unsure(wide)) return true;
   if (narrow.kind != wide.kind || narrow.is_set != wide.is_set) return false;
   if (narrow.kind == Type::Kind::quantity) return narrow.dimension == wide.dimension;
   if (narrow.kind == Type::Kind::object && wide.restriction)
@@ -58,7 +62,7 @@ bool narrows(const Type& narrow, const Type& wide) {
 bool numeric(const Type& t) { return t.kind == Type::Kind::number || t.kind == Type::Kind::quantity; }
 
 bool compatible(const Type& a, const Type& b) {
-  if (a.kind == Type::Kind::unknown || b.kind == Type::Kind::unknown) return true;
+  if (a.kind == Type::Kind::unknown || b.kind == Type::Kind::unknown || unsure(a) || unsure(b)) return true;
   if (a.is_set != b.is_set) return false;
   if (a.kind != b.kind) return false;
   if (a.kind == Type::Kind::quantity) return a.dimension == b.dimension;
@@ -82,6 +86,14 @@ Type type_of(const Value& v) {
     case Value::Kind::unknown: return {};
   }
   return {};
+}
+
+bool known_unit(const ast::Quantity& q) { return q.unit.empty() || unit_named(q.unit).has_value(); }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 std::optional<Quantity> quantity_of(const ast::Quantity& q) {
@@ -118,10 +130,21 @@ std::optional<Type> Analyzer::resolve_type(const ast::TypeRef& t) {
   for (Dimension d : {Dimension::mass, Dimension::length, Dimension::force, Dimension::angle, Dimension::time,
                       Dimension::torque})
     candidates.emplace_back(to_string(d));
-  if (auto s = support::closest(t.name.name, candidates))
-    diags_.report(diag::DiagId::sema_unknown_type_suggest, range(t.name), t.name.name, *s);
-  else diags_.report(diag::DiagId::sema_unknown_type, range(t.name), t.name.name);
+  report_unknown(diag::DiagId::sema_unknown_type, diag::DiagId::sema_unknown_type_suggest, range(t.name), t.name.name,
+                 candidates);
   return std::nullopt;
+}
+
+void Analyzer::report_unknown_unit(const ast::Quantity& q, const Type& expected) {
+  SourceRange at = range(q);  // the unit ends the quantity
+  at.begin = at.end - std::min(at.end - at.begin, static_cast<std::uint32_t>(q.unit.size()));
+  std::optional<Dimension> measured;
+  if (expected.kind == Type::Kind::quantity) measured = expected.dimension;
+  std::vector<std::string> units = unit_names(measured);
+  if (auto s = support::closest(q.unit, units))
+    diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
+  else if (measured) diags_.report(diag::DiagId::sema_unknown_unit, at, q.unit, to_string(*measured), joined(units));
+  else diags_.report(diag::DiagId::sema_unknown_unit_any, at, q.unit, joined(units));
 }
 
 std::optional<Value> Analyzer::convert_scalar(const ast::Scalar& v, const Type& type) {
@@ -169,6 +192,10 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       return out;
     }
     std::optional<Value> operator()(const ast::Quantity& q) const {
+      if (!known_unit(q)) {
+        a.report_unknown_unit(q, type);
+        return std::nullopt;
+      }
       auto value = quantity_of(q);
       if (!value) return mismatch(q);
       bool fits = type.kind == Type::Kind::unknown ||
@@ -197,12 +224,11 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       const Instance* inst = a.model_.instance(i.name);
       if (type.kind == Type::Kind::object || (type.kind == Type::Kind::unknown && inst)) {
         if (!inst) {
-          auto s = support::closest(i.name, a.names_of_kind("instance"));
-          if (s) a.diags_.report(diag::DiagId::sema_unknown_name_suggest, a.range(i), i.name, *s);
-          else a.diags_.report(diag::DiagId::sema_unknown_name, a.range(i), i.name);
+          a.report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, a.range(i), i.name,
+                           a.names_of_kind("instance"));
           return std::nullopt;
         }
-        if (type.restriction && !inst->has(type.restriction)) {  // `mount : rack` holds racks only
+        if (type.restriction && !inst->has(type.restriction) && !inst->incomplete) {  // `mount : rack` holds racks only
           a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(i), describe(type), "'" + i.name + "'")
               .note(diag::DiagId::note_declared_here, inst->where, inst->name);
           return std::nullopt;
@@ -223,6 +249,10 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
       out.kind = Value::Kind::position;
       out.where = a.range(t);
       for (const ast::Quantity* q : {&t.x, &t.y, &t.z}) {
+        if (!known_unit(*q)) {
+          a.report_unknown_unit(*q, Type{Type::Kind::quantity, Dimension::length});
+          return std::nullopt;
+        }
         auto value = quantity_of(*q);
         if (!value || value->dimension != Dimension::length) {
           a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(*q), "a length", describe(ast::Operand(*q)));
@@ -267,41 +297,14 @@ Type Analyzer::property_type(const Type& of, const std::string& attr, SourceRang
   }
   if (of.restriction) {
     if (const Property* p = of.restriction->find_property(attr)) return p->type;
-    std::vector<std::string> known;
-    for (const Property* p : of.restriction->properties) known.push_back(p->name);
-    if (auto s = support::closest(attr, known))
-      diags_.report(diag::DiagId::sema_unknown_property_suggest, at, of.restriction->name, attr, *s);
-    else diags_.report(diag::DiagId::sema_unknown_property, at, of.restriction->name, attr);
-    return {};
-  }
-  // Statically unknown: the property must exist somewhere; its type is known if it is unique.
-  std::optional<Type> found;
-  bool ambiguous = false;
-  for (const Characteristic& c : model_.characteristics) {
-    for (const Property& p : c.own_properties) {
-      if (p.name != attr) continue;
-      if (found && !(found->kind == p.type.kind && found->dimension == p.type.dimension && found->is_set == p.type.is_set))
-        ambiguous = true;
-      if (!found) found = p.type;
+    if (!of.restriction->incomplete) {
+      report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, at, attr,
+                     names_of(of.restriction->properties), of.restriction->name);
+      return {};
     }
   }
-  if (!found) {
-    if (auto s = support::closest(attr, all_property_names()))
-      diags_.report(diag::DiagId::sema_no_property_anywhere_suggest, at, attr, *s);
-    else diags_.report(diag::DiagId::sema_no_property_anywhere, at, attr);
-    return {};
-  }
-  if (ambiguous) return {};
-  Type t = *found;
-  t.restriction = nullptr;  // which characteristic declares it is not known here
-  return t;
-}
-
-std::vector<std::string> Analyzer::all_property_names() const {
-  std::set<std::string> names;
-  for (const Characteristic& c : model_.characteristics)
-    for (const Property& p : c.own_properties) names.insert(p.name);
-  return {names.begin(), names.end()};
+  // Statically unknown, or known only in part: the property must exist somewhere.
+  return property_anywhere(attr, at).value_or(Type{});
 }
 
 Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
@@ -331,9 +334,8 @@ Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
       t.path.root.object = inst;
       t.type = Type::object_of(nullptr);
     } else {
-      if (auto s = support::closest(id.name, names_of_kind("instance")))
-        diags_.report(diag::DiagId::sema_unknown_name_suggest, range(id), id.name, *s);
-      else diags_.report(diag::DiagId::sema_unknown_name, range(id), id.name);
+      report_unknown(diag::DiagId::sema_unknown_name, diag::DiagId::sema_unknown_name_suggest, range(id), id.name,
+                     names_of_kind("instance"));
       t.ok = false;
     }
   }
@@ -341,13 +343,14 @@ Typed Analyzer::type_root(const ast::PathRoot& root, ScopeContext& ctx) {
 }
 
 bool Analyzer::refers_within(const Typed& operand, const Type& expected) const {
-  if (operand.path.root.kind != Term::Kind::object || !operand.path.attrs.empty() || !operand.path.root.object)
+  if (operand.path.root.kind != Term::Kind::object || !operand.path.attrs.empty() || !operand.path.root.object ||
+      operand.path.root.object->incomplete)
     return true;
   if (expected.kind != Type::Kind::object || expected.is_set || !expected.restriction) return true;
   return operand.path.root.object->has(expected.restriction);
 }
 
-Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
+Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx, const Type& hint) {
   if (const auto* p = boost::get<ast::Path>(&v)) {
     Typed t = type_root(p->root, ctx);
     t.path.where = range(*p);
@@ -358,12 +361,16 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
       if (!t.ok) continue;
       if (inst) {  // an object: its own properties are known exactly
         const Property* prop = inst->find_property(attr.name);
+        if (!prop && inst->incomplete) {  // it may come from the characteristic that is missing
+          std::optional<Type> type = property_anywhere(attr.name, range(attr));
+          t.ok = type.has_value();
+          t.type = type.value_or(Type{});
+          inst = nullptr;
+          continue;
+        }
         if (!prop) {
-          std::vector<std::string> known;
-          for (const Property* q : inst->properties) known.push_back(q->name);
-          if (auto s = support::closest(attr.name, known))
-            diags_.report(diag::DiagId::sema_unknown_property_suggest, range(attr), inst->name, attr.name, *s);
-          else diags_.report(diag::DiagId::sema_unknown_property, range(attr), inst->name, attr.name);
+          report_nearest(diag::DiagId::sema_unknown_property, diag::DiagId::sema_unknown_property_suggest, range(attr),
+                         attr.name, names_of(inst->properties), inst->name);
           t.ok = false;
           continue;
         }
@@ -405,6 +412,11 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
     return t;
   }
   Typed t;
+  if (const auto* q = boost::get<ast::Quantity>(&v); q && !known_unit(*q)) {
+    report_unknown_unit(*q, hint);
+    t.ok = false;
+    return t;
+  }
   std::optional<Value> value = convert(v, Type{});
   t.ok = value.has_value();
   if (value) {
@@ -419,7 +431,7 @@ Typed Analyzer::type_operand(const ast::Operand& v, ScopeContext& ctx) {
 
 std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect) {
   Typed lhs = type_operand(c.lhs, ctx);
-  Typed rhs = type_operand(c.rhs, ctx);
+  Typed rhs = type_operand(c.rhs, ctx, lhs.type);
   if (!lhs.ok || !rhs.ok) return std::nullopt;
   Condition out;
   out.where = range(c);
@@ -434,7 +446,7 @@ std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, Sc
   }
   // A symbol against an object reference: the name may be an object declared elsewhere.
   if (rhs.type.kind == Type::Kind::symbol && lhs.type.kind == Type::Kind::object) {
-    diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
+    if (every_import_loaded_) diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
     return std::nullopt;
   }
   if (lhs.type.kind == Type::Kind::symbol && rhs.path.root.kind == Term::Kind::object && rhs.path.attrs.empty()) {
@@ -498,9 +510,8 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
   out.where = range(a);
   const Primitive* p = model_.primitive(a.primitive.name);
   if (!p) {
-    if (auto s = support::closest(a.primitive.name, names_of_kind("primitive")))
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(a.primitive), a.primitive.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_primitive, range(a.primitive), a.primitive.name);
+    report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest,
+                   range(a.primitive), a.primitive.name, names_of_kind("primitive"));
     return out;
   }
   out.primitive = p;
@@ -536,7 +547,12 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
     out.params.push_back(given[g++].var);
   }
   ScopeContext ctx{&out.scope, &owner, true};
-  for (const ast::Block& b : a.blocks) analyse_block(b, out.conditions, ctx);
+  std::vector<const ast::Block*> blocks;
+  for (const ast::Block& b : a.blocks) {
+    blocks.push_back(&b);
+    analyse_block(b, out.conditions, ctx);
+  }
+  warn_single_uses(a.params, blocks, {}, "the constraint of '" + owner.name + "' on '" + p->name + "'");
   return out;
 }
 
@@ -548,9 +564,8 @@ Emit Analyzer::analyse_emit(const ast::Emit& a) {
   for (const ast::Param& p : a.params) e.params.push_back(p.var.name);
   e.primitive = model_.primitive(a.primitive.name);
   if (!e.primitive) {
-    if (auto s = support::closest(a.primitive.name, names_of_kind("primitive")))
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(a.primitive), a.primitive.name, *s);
-    else diags_.report(diag::DiagId::sema_unknown_primitive, range(a.primitive), a.primitive.name);
+    report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest,
+                   range(a.primitive), a.primitive.name, names_of_kind("primitive"));
   } else if (e.params.size() != e.primitive->params.size()) {
     diags_.report(diag::DiagId::sema_arity, range(a.primitive), a.primitive.name,
                   count_of(e.primitive->params.size(), "argument"), e.params.size())
@@ -562,13 +577,10 @@ Emit Analyzer::analyse_emit(const ast::Emit& a) {
 std::vector<const Primitive*> Analyzer::analyse_can(const ast::Can& a) {
   std::vector<const Primitive*> out;
   for (const ast::Identifier& id : a.primitives) {
-    if (const Primitive* p = model_.primitive(id.name)) {
-      out.push_back(p);
-    } else if (auto s = support::closest(id.name, names_of_kind("primitive"))) {
-      diags_.report(diag::DiagId::sema_unknown_primitive_suggest, range(id), id.name, *s);
-    } else {
-      diags_.report(diag::DiagId::sema_unknown_primitive, range(id), id.name);
-    }
+    if (const Primitive* p = model_.primitive(id.name)) out.push_back(p);
+    else
+      report_unknown(diag::DiagId::sema_unknown_primitive, diag::DiagId::sema_unknown_primitive_suggest, range(id),
+                     id.name, names_of_kind("primitive"));
   }
   return out;
 }
