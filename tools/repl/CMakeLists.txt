@@ -21,7 +21,6 @@ add_executable(aip-repl
   line_editor.cpp
   report.cpp
   table.cpp
-  suggest.cpp
 )
 target_link_libraries(aip-repl PRIVATE aip::aip aip::warnings CLI11::CLI11)
 if(TARGET PkgConfig::LIBEDIT)

@@ -1,9 +1,9 @@
 // Commands about the whole network: show, check, minimal, clear; and help, quit.
 #include <algorithm>
 
+#include "aip/support/suggest.hpp"
 #include "aip/temporal/minimal.hpp"
 #include "commands.hpp"
-#include "suggest.hpp"
 #include "table.hpp"
 
 namespace aip::repl {
@@ -70,7 +70,7 @@ void run_help(Session& s, const Invocation& inv) {
     }
     std::vector<std::string> names;
     for (const Command& c : commands()) names.emplace_back(c.name);
-    std::optional<std::string> near = closest(w.text, names);
+    std::optional<std::string> near = support::closest(w.text, names, support::Slips::typing);
     s.report().error(w.range, "no command '" + w.text + "'" + (near ? "; did you mean '" + *near + "'?" : ""));
     return;
   }

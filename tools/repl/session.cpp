@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
+#include "aip/support/suggest.hpp"
 #include "commands.hpp"
-#include "suggest.hpp"
 
 namespace aip::repl {
 
@@ -27,8 +27,9 @@ LineKind classify(std::span<const Word> words, const Session& s) {
   if (words.size() == 1) return LineKind::unknown;
   if (relation_next || temporal::parse_base(words[1].text)) return LineKind::assertion;
   if (s.network().find(first)) return LineKind::assertion;
-  bool near_command = std::any_of(commands().begin(), commands().end(),
-                                  [&](const Command& c) { return is_near(first, c.name); });
+  bool near_command = std::any_of(commands().begin(), commands().end(), [&](const Command& c) {
+    return support::is_near(first, c.name, support::Slips::typing);
+  });
   return words.size() == 3 && !near_command ? LineKind::assertion : LineKind::unknown;
 }
 
@@ -90,7 +91,7 @@ bool Session::execute(std::string line) {
 void Session::unknown_command(const Word& w) {
   std::vector<std::string> names;
   for (const Command& c : commands()) names.emplace_back(c.name);
-  if (auto near = closest(w.text, names)) {
+  if (auto near = support::closest(w.text, names, support::Slips::typing)) {
     reporter_.error(w.range, "unknown command '" + w.text + "'; did you mean '" + *near + "'?");
   } else {
     reporter_.error(w.range, "unknown command '" + w.text +
@@ -100,7 +101,7 @@ void Session::unknown_command(const Word& w) {
 
 std::optional<temporal::NodeId> Session::node(const Word& w) {
   if (auto id = network_.find(w.text)) return id;
-  if (auto near = closest(w.text, node_names())) {
+  if (auto near = support::closest(w.text, node_names(), support::Slips::typing)) {
     reporter_.error(w.range, "unknown node '" + w.text + "'; did you mean '" + *near + "'?");
   } else {
     reporter_.error(w.range, "unknown node '" + w.text + "'");

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <optional>
 
+#include "aip/support/suggest.hpp"
 #include "aip/temporal/io/lexer.hpp"
 #include "aip/temporal/io/network_file.hpp"
 
@@ -24,21 +25,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> aliases =
     {"mb", "mi"}, {"ob", "oi"}, {"c", "di"}, {"<=", "[<, m]"},
 }};
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t corner = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, corner + (a[i - 1] == b[j - 1] ? 0U : 1U)});
-      corner = up;
-    }
-  }
-  return row[b.size()];
-}
-
+// The relation a mistyped word likely means: an alias, or the first long name within two edits
+// (a word under three letters is too short to guess from).
 std::optional<std::string_view> suggest(std::string_view word) {
   for (auto [alias, meant] : aliases) {
     if (word == alias) return meant;
@@ -48,7 +36,7 @@ std::optional<std::string_view> suggest(std::string_view word) {
       "during", "contains", "starts", "started-by", "finishes", "finished-by"};
   if (word.size() < 3) return std::nullopt;
   for (std::size_t i = 0; i < long_names.size(); ++i) {
-    if (edit_distance(word, long_names[i]) <= 2) return base_names[i];
+    if (support::edit_distance(word, long_names[i]) <= 2) return base_names[i];
   }
   return std::nullopt;
 }
