@@ -30,8 +30,7 @@ DiagnosticEngine::Builder DiagnosticEngine::add(DiagId id, SourceRange range, st
   if (saturated_) return {*this, diagnostics_.size() + 1};  // dropped: notes go nowhere
   if (severity == Severity::error && ++errors_ > error_limit_) {
     saturated_ = true;
-    diagnostics_.push_back({DiagId::too_many_errors, Severity::error, {},
-                            fmt::format(fmt::runtime(info(DiagId::too_many_errors).format), error_limit_), {}});
+    diagnostics_.push_back(make_diagnostic(DiagId::too_many_errors, {}, error_limit_));
     return {*this, diagnostics_.size() + 1};
   }
   diagnostics_.push_back({id, severity, range, std::move(message), {}});

@@ -47,6 +47,25 @@ struct Diagnostic {
   std::vector<Note> notes;
 };
 
+/// The message of `id`: its format in messages.def with `args`.
+template <typename... Args>
+[[nodiscard]] std::string format_message(DiagId id, Args&&... args) {
+  return fmt::format(fmt::runtime(info(id).format), std::forward<Args>(args)...);
+}
+
+/// The diagnostic `id` at `range`, of the table's severity and without notes: for a program that
+/// prints each diagnostic as it arises (the REPL) rather than collecting them in an engine.
+template <typename... Args>
+[[nodiscard]] Diagnostic make_diagnostic(DiagId id, SourceRange range, Args&&... args) {
+  return {id, info(id).severity, range, format_message(id, std::forward<Args>(args)...), {}};
+}
+
+/// The note `id` at `range`, to add to a diagnostic's `notes`.
+template <typename... Args>
+[[nodiscard]] Note make_note(DiagId id, SourceRange range, Args&&... args) {
+  return {id, range, format_message(id, std::forward<Args>(args)...)};
+}
+
 /// Collects diagnostics in the order they are reported. Not thread-safe.
 class DiagnosticEngine {
  public:
@@ -57,8 +76,7 @@ class DiagnosticEngine {
     template <typename... Args>
     Builder& note(DiagId id, SourceRange range, Args&&... args) {
       if (index_ < engine_->diagnostics_.size()) {
-        engine_->diagnostics_[index_].notes.push_back(
-            {id, range, fmt::format(fmt::runtime(info(id).format), std::forward<Args>(args)...)});
+        engine_->diagnostics_[index_].notes.push_back(make_note(id, range, std::forward<Args>(args)...));
       }
       return *this;
     }
@@ -73,7 +91,7 @@ class DiagnosticEngine {
 
   template <typename... Args>
   Builder report(DiagId id, SourceRange range, Args&&... args) {
-    return add(id, range, fmt::format(fmt::runtime(info(id).format), std::forward<Args>(args)...));
+    return add(id, range, format_message(id, std::forward<Args>(args)...));
   }
 
   [[nodiscard]] const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }

@@ -48,8 +48,11 @@ void render_one(std::ostream& out, const SourceManager& sources, Severity severi
   const SourceFile& f = sources.file(range.file);
   LineCol b = f.position(range.begin);
   LineCol e = f.position(range.end > range.begin ? range.end : range.begin + 1);
-  out << bold << f.path() << ':' << b.line << ':' << b.column << ": " << reset << sev << to_string(severity) << ": "
-      << reset << bold << message << reset << '\n';
+  std::optional<std::string> name = style.position_name ? style.position_name(range.file, b) : std::nullopt;
+  out << bold;
+  if (!name) out << f.path() << ':' << b.line << ':' << b.column << ": ";
+  else if (!name->empty()) out << *name << ": ";
+  out << reset << sev << to_string(severity) << ": " << reset << bold << message << reset << '\n';
   std::string_view line = f.line_text(b.line);
   std::uint32_t to = e.line == b.line ? e.column - 1 : utf8_columns(line) + 1;
   if (to <= b.column - 1) to = b.column;

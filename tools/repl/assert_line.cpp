@@ -96,22 +96,18 @@ void Session::assert_line(diag::FileId file, const std::string& line) {
   std::string text = name_of(a.from) + ' ' + to_string(a.relation) + ' ' + name_of(a.to);
   diag::SourceRange whole{file, words.front().range.begin, words.back().range.end};  // without a comment
   if (a.relation.is_empty()) {
-    reporter_.error(empty_set.value_or(whole),
-                    "'" + text + "' can never hold: the relation set is empty; refused, the network is unchanged");
+    reporter_.report(diag::DiagId::repl_empty_set, empty_set.value_or(whole), text);
     return;
   }
   temporal::NodeId from = session_node(a.from);
   temporal::NodeId to = session_node(a.to);
   temporal::AssertionNetwork::AddResult r = network_.add(from, to, a.relation, whole);
   if (!r.accepted) {
-    std::vector<Note> notes = conflict_notes(network_, r.conflict);
-    reporter_.error(whole, refusal(text, notes.size()) + "; the network is unchanged", notes);
+    reporter_.report(refusal(network_, r.conflict, whole, text, RefusedFrom::prompt));
     return;
   }
   if (r.undecided) {
-    reporter_.warning(whole, "'" + text +
-                                 "' accepted, but the search could not decide within its limits whether the "
-                                 "network is still consistent (see --max-nodes, --timeout)");
+    reporter_.report(diag::DiagId::repl_undecided, whole, text);
   }
 }
 

@@ -55,7 +55,7 @@ bool expect_args(Session& s, const Invocation& inv, std::size_t min, std::size_t
   else count = std::to_string(min) + (max == min + 1 ? " or " : " to ") + std::to_string(max) + " arguments";
   diag::SourceRange where = inv.name.range;
   if (inv.args.size() > max) where = {inv.args[max].range.file, inv.args[max].range.begin, inv.args.back().range.end};
-  s.report().error(where, "'" + inv.name.text + "' takes " + count + "; usage: " + usage);
+  s.report(diag::DiagId::repl_arity, where, inv.name.text, count, usage);
   return false;
 }
 

@@ -23,14 +23,17 @@ std::string plural(std::size_t n, std::string_view word) {
 // Reads a file into the session's sources; on failure reports at the word that named it.
 std::optional<diag::FileId> read_file(Session& s, const Word& path) {
   if (path.text == "-") {
-    s.report().error(path.range, "cannot load from standard input: it holds the commands");
+    s.report(diag::DiagId::repl_load_stdin, path.range);
     return std::nullopt;
   }
   diag::DiagnosticEngine diags;
   std::optional<diag::FileId> file =
       support::load_file(s.sources().files(), diags, path.text, s.options.max_input_bytes);
   if (!file) {
-    for (const diag::Diagnostic& d : diags.diagnostics()) s.report().error(path.range, d.message);
+    for (diag::Diagnostic d : diags.diagnostics()) {
+      d.range = path.range;  // load_file's errors have no position: the word that named the file is one
+      s.report(d);
+    }
     return std::nullopt;
   }
   return file;
@@ -41,7 +44,7 @@ bool write_file(Session& s, const Word& path, const std::function<void(std::ostr
   std::ostringstream text;
   write(text);
   if (std::optional<std::string> failure = support::write_file_atomically(path.text, text.str())) {
-    s.report().error(path.range, message_text(diag::DiagId::cannot_write, path.text, *failure));
+    s.report(diag::DiagId::cannot_write, path.range, path.text, *failure);
     return false;
   }
   return true;
@@ -52,7 +55,7 @@ std::optional<std::size_t> network_number(Session& s, const Word& w) {
   std::size_t n = 0;
   auto [end, ec] = std::from_chars(w.text.data(), w.text.data() + w.text.size(), n);
   if (ec != std::errc() || end != w.text.data() + w.text.size() || n == 0) {
-    s.report().error(w.range, "expected the number of a network in the file (1 for the first), found '" + w.text + "'");
+    s.report(diag::DiagId::repl_network_number, w.range, w.text);
     return std::nullopt;
   }
   return n;
@@ -75,9 +78,8 @@ bool merge(Session& s, const temporal::ParsedNetwork& p, std::size_t& undecided)
   for (const temporal::Assertion& a : p.assertions) {
     AssertionNetwork::AddResult r = merged.add(id[a.from], id[a.to], a.relation, a.where);
     if (!r.accepted) {
-      std::vector<Note> notes = s.conflict_notes(merged, r.conflict);
       std::string text = p.network.node(a.from).name + ' ' + to_string(a.relation) + ' ' + p.network.node(a.to).name;
-      s.report().error(a.where, Session::refusal(text, notes.size()), notes);
+      s.report(Session::refusal(merged, r.conflict, a.where, text, Session::RefusedFrom::file));
       return false;
     }
     if (r.undecided) ++undecided;
@@ -91,9 +93,9 @@ bool merge(Session& s, const temporal::ParsedNetwork& p, std::size_t& undecided)
 void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
   diag::DiagnosticEngine diags;
   model::Model m = model::analyse({path.text}, s.sources().files(), diags, s.sema_options());
-  s.report().report(diags.diagnostics());
+  s.report(diags.diagnostics());
   if (diags.has_errors()) {
-    s.report().note(inv.line, "nothing was loaded from '" + path.text + "'");
+    s.report(diag::DiagId::repl_nothing_loaded, inv.line, path.text);
     return;
   }
   s.last_aip = path.text;
@@ -107,8 +109,7 @@ void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
     for (const temporal::Assertion& a : t.links) {
       AssertionNetwork::AddResult r = merged.add(id[a.from], id[a.to], a.relation, a.where);
       if (!r.accepted) {  // cannot happen for an analysed file: sema closed every task's network
-        std::vector<Note> notes = s.conflict_notes(merged, r.conflict);
-        s.report().error(a.where, Session::refusal(t.name, notes.size()), notes);
+        s.report(Session::refusal(merged, r.conflict, a.where, t.name, Session::RefusedFrom::file));
         return;
       }
       if (r.undecided) ++undecided;
@@ -118,7 +119,7 @@ void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
   s.replace_network(std::move(merged));
   s.out() << "loaded '" << path.text << "': " << plural(tasks, "task network") << ", " << plural(links, "link")
           << "; query subtasks as TASK.LABEL\n";
-  if (undecided > 0) s.report().warning(inv.line, "the search could not decide within its limits whether the network is consistent");
+  if (undecided > 0) s.report(diag::DiagId::repl_load_tasks_undecided, inv.line);
 }
 
 }  // namespace
@@ -128,7 +129,7 @@ void run_load(Session& s, const Invocation& inv) {
   const Word& path = inv.args[0];
   if (path.text.ends_with(".aip")) {
     if (inv.args.size() == 2) {
-      s.report().error(inv.args[1].range, "a .aip file is loaded whole: every task's network at once");
+      s.report(diag::DiagId::repl_load_aip_whole, inv.args[1].range);
       return;
     }
     load_task_networks(s, inv, path);
@@ -141,21 +142,20 @@ void run_load(Session& s, const Invocation& inv) {
   diag::DiagnosticEngine diags;
   temporal::NetworkFile parsed =
       temporal::read_networks(s.sources().manager(), *file, diags, {.max_nodes = s.options.max_network_nodes});
-  s.report().report(diags.diagnostics());
+  s.report(diags.diagnostics());
   if (diags.has_errors()) {
-    s.report().note(inv.line, "nothing was loaded from '" + path.text + "'");
+    s.report(diag::DiagId::repl_nothing_loaded, inv.line, path.text);
     return;
   }
   std::size_t count = parsed.networks.size();
   if (*wanted > count) {
-    s.report().error(inv.args[1].range, "'" + path.text + "' holds " + plural(count, "network") +
-                                            "; there is no network " + std::to_string(*wanted));
+    s.report(diag::DiagId::repl_no_such_network, inv.args[1].range, path.text, plural(count, "network"), *wanted);
     return;
   }
   const temporal::ParsedNetwork& p = parsed.networks[*wanted - 1];
   std::size_t undecided = 0;
   if (!merge(s, p, undecided)) {
-    s.report().note(inv.line, "nothing was loaded from '" + path.text + "'");
+    s.report(diag::DiagId::repl_nothing_loaded, inv.line, path.text);
     return;
   }
   s.out() << "loaded ";
@@ -165,8 +165,7 @@ void run_load(Session& s, const Invocation& inv) {
   if (count > 1 && inv.args.size() == 1) s.out() << " ('load " << path.text << " N' loads network N)";
   s.out() << '\n';
   if (undecided > 0) {
-    s.report().warning(inv.line, "the search could not decide within its limits whether the network is consistent "
-                                 "after " + plural(undecided, "assertion") + " (see --max-nodes, --timeout)");
+    s.report(diag::DiagId::repl_load_undecided, inv.line, plural(undecided, "assertion"));
   }
 }
 

@@ -40,8 +40,7 @@ void run_minimal(Session& s, const Invocation& inv) {
     case temporal::Verdict::consistent: write_table(s.out(), r.network); break;
     case temporal::Verdict::inconsistent: s.out() << "inconsistent: the network has no solution\n"; break;
     case temporal::Verdict::unknown:
-      s.report().warning(inv.name.range, "the minimal network is unknown: the search stopped (" + r.limit_reached +
-                                             "); raise --max-nodes or --timeout");
+      s.report(diag::DiagId::repl_minimal_unknown, inv.name.range, r.limit_reached);
       break;
   }
 }
@@ -70,8 +69,11 @@ void run_help(Session& s, const Invocation& inv) {
     }
     std::vector<std::string> names;
     for (const Command& c : commands()) names.emplace_back(c.name);
-    std::optional<std::string> near = support::closest(w.text, names, support::Slips::typing);
-    s.report().error(w.range, "no command '" + w.text + "'" + (near ? "; did you mean '" + *near + "'?" : ""));
+    if (std::optional<std::string> near = support::closest(w.text, names, support::Slips::typing)) {
+      s.report(diag::DiagId::repl_no_command_suggest, w.range, w.text, *near);
+    } else {
+      s.report(diag::DiagId::repl_no_command, w.range, w.text);
+    }
     return;
   }
   line(assertion_synopsis, assertion_help);

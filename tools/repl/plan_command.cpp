@@ -10,11 +10,11 @@ void run_plan(Session& s, const Invocation& inv) {
   const bool named_file = inv.args.size() == 2;
   const Word& name = inv.args[named_file ? 1 : 0];
   if (!named_file && name.text.ends_with(".aip")) {
-    s.report().error(name.range, "which problem? `plan FILE.aip PROBLEM`");
+    s.report(diag::DiagId::repl_plan_which_problem, name.range);
     return;
   }
   if (!named_file && s.last_aip.empty()) {
-    s.report().error(name.range, "no .aip file is loaded: `plan FILE.aip PROBLEM`, or `load FILE.aip` first");
+    s.report(diag::DiagId::repl_plan_no_file, name.range);
     return;
   }
   const std::string path = named_file ? inv.args[0].text : s.last_aip;
@@ -25,20 +25,20 @@ void run_plan(Session& s, const Invocation& inv) {
   options.planner.timeout = s.options.limits.timeout;
   pipeline::Compilation c(options, s.sources().files());
   const bool loaded = c.load({path});
-  s.report().report(c.diagnostics().diagnostics());
+  s.report(c.diagnostics().diagnostics());
   if (!loaded) {
-    s.report().note(inv.line, "nothing was planned: '" + path + "' has errors");
+    s.report(diag::DiagId::repl_nothing_planned, inv.line, path);
     return;
   }
   s.last_aip = path;
   const model::Problem* problem = c.model().problem(name.text);
   if (!problem) {
-    s.report().error(name.range, "'" + path + "' has no problem named '" + name.text + "'");
+    s.report(diag::DiagId::repl_plan_unknown_problem, name.range, path, name.text);
     return;
   }
   const planner::PlanResult& r = c.plan(*problem).result;
   if (r.status != planner::PlanResult::Status::found) {
-    s.report().error(name.range, "no plan for '" + name.text + "': " + (r.limit.empty() ? r.failure : r.limit));
+    s.report(diag::DiagId::plan_none, name.range, name.text, r.limit.empty() ? r.failure : r.limit);
     return;
   }
   // The plan's relations between its steps (the initial state and the goal left out) become
@@ -54,7 +54,7 @@ void run_plan(Session& s, const Invocation& inv) {
       if (rel.is_universal()) continue;
       temporal::AssertionNetwork::AddResult a = merged.add(id[i], id[j], rel);
       if (!a.accepted) {
-        s.report().error(name.range, "the plan's network conflicts with the assertions already made; nothing was added");
+        s.report(diag::DiagId::repl_plan_conflicts, name.range);
         return;
       }
       ++relations;

@@ -86,7 +86,7 @@ void run_retract(Session& s, const Invocation& inv) {
   std::size_t removed = s.network().retract(*a, *b);
   if (removed == 0) {
     diag::SourceRange pair{inv.args[0].range.file, inv.args[0].range.begin, inv.args[1].range.end};
-    s.report().error(pair, "nothing is asserted between '" + inv.args[0].text + "' and '" + inv.args[1].text + "'");
+    s.report(diag::DiagId::repl_nothing_asserted, pair, inv.args[0].text, inv.args[1].text);
     return;
   }
   s.out() << "retracted " << removed << (removed == 1 ? " assertion" : " assertions") << " between "

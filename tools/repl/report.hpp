@@ -1,4 +1,4 @@
-// The REPL's input as source text, and its diagnostics: clang-style, positions for scripts.
+// The REPL's input as source text, and its diagnostics printed through diag's renderer.
 #pragma once
 
 #include <cstdint>
@@ -8,9 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "aip/diag/diagnostic.hpp"
+#include "aip/diag/render.hpp"
 #include "aip/diag/source.hpp"
 
 namespace aip::repl {
@@ -42,43 +41,32 @@ class Sources {
   std::uint32_t lines_ = 0;
 };
 
-/// The text of one of the library's messages (aip/diag/messages.def), so the REPL says what aipc
-/// says where they share a situation.
-template <typename... Args>
-[[nodiscard]] std::string message_text(diag::DiagId id, Args&&... args) {
-  return fmt::format(fmt::runtime(diag::info(id).format), std::forward<Args>(args)...);
-}
-
-struct Note {
-  diag::SourceRange range;
-  std::string message;
-};
-
 struct ReportStyle {
   bool positions = true;  ///< print `<stdin>:LINE:COL:` before messages about session lines
   bool color = false;     ///< ANSI colours
 };
 
-/// Prints diagnostics to one stream and counts the errors among them.
+/// Prints each diagnostic as it is reported (diag::render_text, as aipc does) and counts the errors
+/// among them. A session line is named by its number in the session, not as line 1 of its file.
 class Reporter {
  public:
-  Reporter(std::ostream& err, const Sources& sources, ReportStyle style)
-      : err_(&err), sources_(&sources), style_(style) {}
+  Reporter(std::ostream& err, const Sources& sources, ReportStyle style);
 
-  void error(diag::SourceRange where, const std::string& message, std::span<const Note> notes = {});
-  void warning(diag::SourceRange where, const std::string& message, std::span<const Note> notes = {});
-  void note(diag::SourceRange where, const std::string& message);
+  /// One message of messages.def (the REPL's section, or the library's where they share a situation).
+  template <typename... Args>
+  void report(diag::DiagId id, diag::SourceRange where, Args&&... args) {
+    report(diag::make_diagnostic(id, where, std::forward<Args>(args)...));
+  }
+  void report(const diag::Diagnostic& d);
   /// The library's diagnostics, e.g. from a network reader.
   void report(std::span<const diag::Diagnostic> diagnostics);
 
   [[nodiscard]] std::size_t error_count() const { return errors_; }
 
  private:
-  void render(diag::Severity severity, diag::SourceRange where, std::string_view message);
-
   std::ostream* err_;
   const Sources* sources_;
-  ReportStyle style_;
+  diag::TextStyle style_;
   std::size_t errors_ = 0;
 };
 

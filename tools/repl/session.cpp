@@ -92,19 +92,18 @@ void Session::unknown_command(const Word& w) {
   std::vector<std::string> names;
   for (const Command& c : commands()) names.emplace_back(c.name);
   if (auto near = support::closest(w.text, names, support::Slips::typing)) {
-    reporter_.error(w.range, "unknown command '" + w.text + "'; did you mean '" + *near + "'?");
+    reporter_.report(diag::DiagId::repl_unknown_command_suggest, w.range, w.text, *near);
   } else {
-    reporter_.error(w.range, "unknown command '" + w.text +
-                                 "'; 'help' lists the commands, and an assertion reads 'A [relations] B'");
+    reporter_.report(diag::DiagId::repl_unknown_command, w.range, w.text);
   }
 }
 
 std::optional<temporal::NodeId> Session::node(const Word& w) {
   if (auto id = network_.find(w.text)) return id;
   if (auto near = support::closest(w.text, node_names(), support::Slips::typing)) {
-    reporter_.error(w.range, "unknown node '" + w.text + "'; did you mean '" + *near + "'?");
+    reporter_.report(diag::DiagId::repl_unknown_node_suggest, w.range, w.text, *near);
   } else {
-    reporter_.error(w.range, "unknown node '" + w.text + "'");
+    reporter_.report(diag::DiagId::repl_unknown_node, w.range, w.text);
   }
   return std::nullopt;
 }
@@ -119,22 +118,24 @@ std::string Session::describe(const temporal::Network& net, const temporal::Asse
   return net.node(a.from).name + ' ' + to_string(a.relation) + ' ' + net.node(a.to).name;
 }
 
-std::vector<Note> Session::conflict_notes(const temporal::AssertionNetwork& net,
-                                          std::span<const std::size_t> conflict) const {
-  std::vector<Note> notes;
+diag::Diagnostic Session::refusal(const temporal::AssertionNetwork& net, std::span<const std::size_t> conflict,
+                                  diag::SourceRange where, const std::string& assertion, RefusedFrom from) {
+  std::vector<diag::Note> notes;
   for (std::size_t i : conflict) {
     if (i >= net.assertions().size()) continue;
     const temporal::Assertion& a = net.assertions()[i];
-    notes.push_back({a.where, message_text(diag::DiagId::note_asserted_here, describe(net.closure(), a))});
+    notes.push_back(diag::make_note(diag::DiagId::note_asserted_here, a.where, describe(net.closure(), a)));
   }
-  return notes;
-}
-
-std::string Session::refusal(const std::string& assertion, std::size_t noted) {
-  std::string why = noted == 0   ? "it would make the network inconsistent"
-                    : noted == 1 ? "it contradicts the assertion noted below"
-                                 : "it contradicts the " + std::to_string(noted) + " assertions noted below";
-  return "'" + assertion + "' refused: " + why;
+  using diag::DiagId;
+  auto refused = [&](DiagId typed, DiagId read, auto... count) {
+    return diag::make_diagnostic(from == RefusedFrom::prompt ? typed : read, where, assertion, count...);
+  };
+  diag::Diagnostic d = notes.empty()       ? refused(DiagId::repl_refused, DiagId::repl_load_refused)
+                       : notes.size() == 1 ? refused(DiagId::repl_refused_one, DiagId::repl_load_refused_one)
+                                           : refused(DiagId::repl_refused_many, DiagId::repl_load_refused_many,
+                                                     notes.size());
+  d.notes = std::move(notes);
+  return d;
 }
 
 Completions Session::complete(std::string_view before, std::string_view /*word*/) const {

@@ -1,11 +1,13 @@
 // One REPL session: the assertion network, every line read so far, and what the commands share.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "aip/model/sema.hpp"
@@ -60,7 +62,13 @@ class Session {
   temporal::AssertionNetwork& network() { return network_; }
   [[nodiscard]] const temporal::AssertionNetwork& network() const { return network_; }
   void replace_network(temporal::AssertionNetwork n) { network_ = std::move(n); }
-  Reporter& report() { return reporter_; }
+  /// Prints one of messages.def's messages at `where` (an error makes the exit status 1).
+  template <typename... Args>
+  void report(diag::DiagId id, diag::SourceRange where, Args&&... args) {
+    reporter_.report(id, where, std::forward<Args>(args)...);
+  }
+  void report(const diag::Diagnostic& d) { reporter_.report(d); }
+  void report(std::span<const diag::Diagnostic> ds) { reporter_.report(ds); }
   Sources& sources() { return sources_; }
   std::ostream& out() { return *out_; }
   void end() { ended_ = true; }
@@ -70,12 +78,17 @@ class Session {
   [[nodiscard]] std::vector<std::string> node_names() const;
   /// `t1 [s] t2`, in the names of `net`.
   [[nodiscard]] static std::string describe(const temporal::Network& net, const temporal::Assertion& a);
-  /// Notes pointing at each assertion of a refusal's conflict (the refused one, index
-  /// `assertions().size()`, is left out: the error itself is about it).
-  [[nodiscard]] std::vector<Note> conflict_notes(const temporal::AssertionNetwork& net,
-                                                 std::span<const std::size_t> conflict) const;
-  /// `'a [<] b' refused: it contradicts the 2 assertions noted below`.
-  [[nodiscard]] static std::string refusal(const std::string& assertion, std::size_t noted);
+  /// Where a refused assertion came from, which decides what its error says happened.
+  enum class RefusedFrom : std::uint8_t {
+    prompt,  ///< typed: the network is unchanged
+    file,    ///< read from a file: a note that nothing was loaded follows
+  };
+  /// The error refusing `assertion` (`a [<] b`) at `where`: `'a [<] b' refused: it contradicts
+  /// the 2 assertions noted below`, with a note at each assertion of the conflict in `net` (the
+  /// refused one, index `assertions().size()`, is left out: the error itself is about it).
+  [[nodiscard]] static diag::Diagnostic refusal(const temporal::AssertionNetwork& net,
+                                                std::span<const std::size_t> conflict, diag::SourceRange where,
+                                                const std::string& assertion, RefusedFrom from);
 
  private:
   void assert_line(diag::FileId file, const std::string& line);
