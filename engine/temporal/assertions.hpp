@@ -1,5 +1,6 @@
 // An incrementally maintained temporal network: what was asserted, and what it implies.
-// This is the model behind the REPL and behind every task network the language defines.
+// The REPL's session is one. (A task's network in the language is closed on definition by
+// path consistency and the search directly: nothing is asserted or retracted there.)
 #pragma once
 
 #include <optional>

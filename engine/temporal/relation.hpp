@@ -88,7 +88,8 @@ class Relation {
 [[nodiscard]] std::string to_string(Relation r);
 /// GQR's notation: `( < s o )`; the empty set prints `( )`.
 [[nodiscard]] std::string to_gqr(Relation r);
-/// The base relation named `name` (`<`, `mi`, …; also `b`/`before` style long names).
+/// The base relation named `name`: a short name (`<`, `mi`, …), a long one (`before`, `met-by`, …)
+/// or `equal`.
 [[nodiscard]] std::optional<Base> parse_base(std::string_view name);
 /// Parses `[<, s, o]`, `( < s o )`, `<`, or a space/comma separated list; nullopt if malformed.
 [[nodiscard]] std::optional<Relation> parse_relation(std::string_view text);

@@ -1,4 +1,4 @@
-// `aipc compile`: the whole pipeline, parse → plan → translate → generate, for one target.
+// `aipc compile`: the compilation's steps load → plan → translate → generate, for one target.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -27,8 +27,9 @@ struct TranslateArgs {
 void add_translation_options(CLI::App* c, TranslateArgs& a);
 
 /// Plans the problem and translates its plan for `args.agent` (a shipped one if the files do not
-/// define it). Returns -1 when the agent is accepted; otherwise the exit code, with the reasons
-/// reported (a rejection's with notes at both sides) but not printed.
+/// define it). Returns -1 when the agent is accepted; otherwise the exit code, with a failure to
+/// load or plan printed, and a rejection's reasons (with notes at both sides) reported but not
+/// printed.
 int translate_problem(Driver& d, pipeline::Compilation& c, const TranslateArgs& args, const pipeline::Translation*& out);
 
 /// Adds `translate FILE… --agent A` and `agents FILE…` to the app.

@@ -1,5 +1,5 @@
-// The REPL's commands as one table: name, arguments, one line of help, and the handler. New
-// commands (e.g. loading `.aip` task networks) are new rows.
+// The REPL's commands as one table: name, arguments, one line of help, and the handler. A new
+// command is a new row and its handler.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,8 @@ struct Command {
 /// Checks the number of arguments; reports `usage: NAME ARGS` and returns false when it is wrong.
 bool expect_args(Session& s, const Invocation& inv, std::size_t min, std::size_t max);
 
-// The handlers, by family (query_commands.cpp, file_commands.cpp, network_commands.cpp).
+// The handlers, by family (query_commands.cpp, file_commands.cpp, network_commands.cpp,
+// plan_command.cpp).
 void run_query(Session& s, const Invocation& inv);
 void run_why(Session& s, const Invocation& inv);
 void run_retract(Session& s, const Invocation& inv);

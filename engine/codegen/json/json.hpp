@@ -1,5 +1,5 @@
 // The json backend's documents, also what `aipc plan --format json` and `aipc translate
-// --format json` print. The schema is docs/schema/aip-output.schema.json.
+// --format json` print. The schema is docs/schema/plan.schema.json.
 #pragma once
 
 #include <string>
