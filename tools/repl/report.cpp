@@ -5,6 +5,21 @@
 
 namespace aip::repl {
 
+namespace {
+
+// Session lines by their number in the session (`<stdin>:4:3`), or without a position at a
+// terminal, where the line just typed is right above the message; loaded files as usual.
+diag::PositionName session_positions(const Sources& sources, bool positions) {
+  return [&sources, positions](diag::FileId f, diag::LineCol at) -> std::optional<std::string> {
+    std::uint32_t line = sources.session_line(f);
+    if (line == 0) return std::nullopt;
+    if (!positions) return std::string();
+    return fmt::format("{}:{}:{}", sources.session_name(), line, at.column);
+  };
+}
+
+}  // namespace
+
 diag::FileId Sources::add_line(std::string text) {
   diag::FileId id = manager_.add(session_name_, std::move(text));
   session_line_.resize(id + 1, 0);
@@ -22,16 +37,10 @@ std::string Sources::describe(diag::SourceRange r) const {
   return manager_.file(r.file).path() + ':' + std::to_string(manager_.position(r).line);
 }
 
-Reporter::Reporter(std::ostream& err, const Sources& sources, ReportStyle style)
-    : err_(&err), sources_(&sources), style_{.color = style.color, .program = "aip-repl", .position_name = {}} {
-  // At a terminal the line just typed is above the message: its number would only be noise.
-  style_.position_name = [&sources, positions = style.positions](diag::FileId f,
-                                                                  diag::LineCol at) -> std::optional<std::string> {
-    std::uint32_t line = sources.session_line(f);
-    if (line == 0) return std::nullopt;
-    if (!positions) return std::string();
-    return fmt::format("{}:{}:{}", sources.session_name(), line, at.column);
-  };
+Reporter::Reporter(std::ostream& err, const Sources& sources, ReportStyle style) : err_(&err), sources_(&sources) {
+  style_.color = style.color;
+  style_.program = "aip-repl";
+  style_.position_name = session_positions(sources, style.positions);
 }
 
 void Reporter::report(const diag::Diagnostic& d) {

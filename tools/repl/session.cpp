@@ -127,13 +127,16 @@ diag::Diagnostic Session::refusal(const temporal::AssertionNetwork& net, std::sp
     notes.push_back(diag::make_note(diag::DiagId::note_asserted_here, a.where, describe(net.closure(), a)));
   }
   using diag::DiagId;
-  auto refused = [&](DiagId typed, DiagId read, auto... count) {
-    return diag::make_diagnostic(from == RefusedFrom::prompt ? typed : read, where, assertion, count...);
-  };
-  diag::Diagnostic d = notes.empty()       ? refused(DiagId::repl_refused, DiagId::repl_load_refused)
-                       : notes.size() == 1 ? refused(DiagId::repl_refused_one, DiagId::repl_load_refused_one)
-                                           : refused(DiagId::repl_refused_many, DiagId::repl_load_refused_many,
-                                                     notes.size());
+  auto id = [from](DiagId typed, DiagId read) { return from == RefusedFrom::prompt ? typed : read; };
+  diag::Diagnostic d{};
+  if (notes.empty()) {
+    d = diag::make_diagnostic(id(DiagId::repl_refused, DiagId::repl_load_refused), where, assertion);
+  } else if (notes.size() == 1) {
+    d = diag::make_diagnostic(id(DiagId::repl_refused_one, DiagId::repl_load_refused_one), where, assertion);
+  } else {
+    d = diag::make_diagnostic(id(DiagId::repl_refused_many, DiagId::repl_load_refused_many), where, assertion,
+                              notes.size());
+  }
   d.notes = std::move(notes);
   return d;
 }
