@@ -35,6 +35,7 @@ struct Options {
   std::size_t pt_n = 100;
   std::size_t pt_seeds = 100;
   double pt_from = 7.0, pt_to = 14.0, pt_step = 0.5;
+  aip::temporal::SearchStrategy strategy;  // --restarts, --restart-cutoff, --seed, --no-nogoods
 };
 
 Options options;
@@ -47,6 +48,7 @@ SearchLimits search_limits() {
   SearchLimits limits;
   limits.max_nodes = options.max_nodes;
   limits.timeout = std::chrono::milliseconds(options.timeout_ms);
+  limits.strategy = options.strategy;
   return limits;
 }
 
@@ -154,7 +156,7 @@ void search(benchmark::State& state, RandomModel model) {
   std::vector<Network> nets = batch_of(model, options.batch);
   SearchLimits limits = search_limits();
   std::size_t next = 0, consistent = 0, unknown = 0;
-  std::uint64_t nodes = 0;
+  std::uint64_t nodes = 0, restarts = 0;
   std::vector<double> times;
   for (auto _ : state) {
     const Network& net = nets[next++ % nets.size()];
@@ -166,11 +168,13 @@ void search(benchmark::State& state, RandomModel model) {
     consistent += r.verdict == Verdict::consistent ? 1 : 0;
     unknown += r.verdict == Verdict::unknown ? 1 : 0;
     nodes += r.stats.nodes;
+    restarts += r.stats.restarts;
   }
   auto per_run = benchmark::Counter::kAvgIterations;
   state.counters["consistent"] = benchmark::Counter(static_cast<double>(consistent), per_run);
   state.counters["unknown"] = static_cast<double>(unknown);
   state.counters["nodes"] = benchmark::Counter(static_cast<double>(nodes), per_run);
+  state.counters["restarts"] = benchmark::Counter(static_cast<double>(restarts), per_run);
   state.counters["median_ms"] = quantile(times, 0.5) * 1e3;
   state.counters["p90_ms"] = quantile(times, 0.9) * 1e3;
   state.counters["max_ms"] = quantile(times, 1.0) * 1e3;
@@ -310,12 +314,22 @@ bool read_own_flags(int& argc, char** argv) {
       {"--pt-from", real(options.pt_from)},
       {"--pt-to", real(options.pt_to)},
       {"--pt-step", real(options.pt_step)},
+      {"--restarts",
+       [](const char* v) {
+         const std::string_view r = v;
+         options.strategy.restarts = r == "none" ? aip::temporal::Restarts::none
+                                     : r == "luby" ? aip::temporal::Restarts::luby
+                                                   : aip::temporal::Restarts::geometric;
+       }},
+      {"--restart-cutoff", [](const char* v) { options.strategy.cutoff = std::strtoull(v, nullptr, 10); }},
+      {"--seed", [](const char* v) { options.strategy.seed = std::strtoull(v, nullptr, 10); }},
   };
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
     std::string_view arg = argv[i];
-    bool own = arg == "--phase-transition";
-    if (own) options.phase_transition = true;
+    bool own = arg == "--phase-transition" || arg == "--no-nogoods";
+    if (arg == "--phase-transition") options.phase_transition = true;
+    if (arg == "--no-nogoods") options.strategy.nogoods = false;
     for (const Flag& f : flags) {
       if (!own && arg.size() > f.name.size() + 1 && arg.starts_with(f.name) && arg[f.name.size()] == '=') {
         f.set(argv[i] + f.name.size() + 1);
@@ -346,6 +360,10 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(options.max_nodes), static_cast<long long>(options.timeout_ms));
   benchmark::AddCustomContext("search limits", limits);
   benchmark::AddCustomContext("search batch", std::to_string(options.batch) + " networks (seeds 1..batch)");
+  benchmark::AddCustomContext("search strategy",
+                              std::string(to_string(options.strategy.restarts)) + " restarts, cutoff " +
+                                  std::to_string(options.strategy.cutoff) + ", seed " + std::to_string(options.strategy.seed) +
+                                  (options.strategy.nogoods ? ", nogoods" : ", no nogoods"));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

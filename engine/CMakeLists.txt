@@ -73,6 +73,7 @@ add_library(aip
   temporal/network.cpp
   temporal/path_consistency.cpp
   temporal/search.cpp
+  temporal/nogoods.cpp
   temporal/minimal.cpp
   temporal/explain.cpp
   temporal/assertions.cpp

@@ -4,11 +4,23 @@
 #include "aip/temporal/search.hpp"
 
 #include <array>
+#include <cmath>
 #include <optional>
+#include <random>
 
+#include "aip/temporal/detail/nogoods.hpp"
 #include "aip/temporal/subclass.hpp"
 
 namespace aip::temporal {
+
+std::string_view to_string(Restarts r) {
+  switch (r) {
+    case Restarts::none: return "none";
+    case Restarts::geometric: return "geometric";
+    case Restarts::luby: return "luby";
+  }
+  return "none";
+}
 
 std::string_view to_string(Verdict v) {
   switch (v) {
@@ -22,7 +34,8 @@ std::string_view to_string(Verdict v) {
 SearchBudget::SearchBudget(const SearchLimits& limits)
     : nodes_left_(limits.max_nodes),
       deadline_(std::chrono::steady_clock::now() + limits.timeout),
-      timed_(limits.timeout.count() > 0) {}
+      timed_(limits.timeout.count() > 0),
+      strategy_(limits.strategy) {}
 
 bool SearchBudget::spend() {
   if (!exhausted_.empty()) return false;
@@ -42,6 +55,9 @@ bool SearchBudget::spend() {
 
 namespace {
 
+using detail::Decision;
+using detail::Nogoods;
+
 // The search proper. Variables are the pairs whose label is outside ORD-Horn. Each decision
 // takes one such pair and branches two ways (Nebel 1997's splitting, in the binary form of
 // GQR): first the largest ORD-Horn part of its label, then the rest of the label, which may
@@ -58,38 +74,31 @@ class Searcher {
  public:
   Searcher(Network& net, SearchBudget& budget, SearchStats& stats)
       : net_(net), budget_(budget), stats_(stats), splitter_(ord_horn_splitter()), horn_(ord_horn_class()),
-        n_(static_cast<NodeId>(net.size())) {}
+        n_(static_cast<NodeId>(net.size())), strategy_(budget.strategy()), random_(strategy_.seed), nogoods_(n_) {}
 
   /// Refines labels to ORD-Horn until all are. Precondition: the network is path-consistent.
-  /// nullopt: a limit stopped it.
+  /// nullopt: a limit stopped it. Restarts (SearchStrategy) begin again from the network as it
+  /// was on entry, keeping the conflict counts and, as nogoods, what the abandoned run had
+  /// refuted.
   std::optional<bool> refine_to_ord_horn() {
     listed_.assign(std::size_t{n_} * n_, 0);
     conflicts_.assign(std::size_t{n_} * n_, 1);
     for (NodeId i = 0; i < n_; ++i) {
       for (NodeId j = i + 1; j < n_; ++j) list({i, j});
     }
-    struct Frame {
-      Edge edge;
-      Relation part, rest;  // the two branches
-      int tried;            // branches tried so far
-      std::size_t mark;
-    };
-    std::vector<Frame> stack;
-    while (true) {
-      std::optional<Edge> e = select();
-      if (!e) return true;
-      Relation label = net_.get(e->first, e->second);
-      Relation part = splitter_.split(label).front();
-      stack.push_back({*e, part, label & ~part, 0, trail_.mark()});
-      while (!try_next(stack.back())) {
-        if (!budget_.exhausted().empty()) return std::nullopt;
-        stack.pop_back();
-        if (stack.empty()) return false;
-        ++stats_.backtracks;
-      }
+    root_ = trail_.mark();
+    for (std::uint64_t run = 1;; ++run) {
+      std::optional<bool> r = run_once(cutoff(run));
+      if (r || !budget_.exhausted().empty()) return r;
+      // The run was cut off: learn from its branch, go back to the root, start again.
+      ++stats_.restarts;
+      if (!record_nogoods()) return false;
+      trail_.undo_to(net_, root_);
+      stack_.clear();
+      randomised_ = true;
+      if (strategy_.nogoods && !propagate_nogoods(all_edges())) return false;
     }
   }
-
   /// Fixes every label to one base relation. Precondition: all labels ORD-Horn and the network
   /// path-consistent, so path consistency decides each step and one base always works.
   std::optional<bool> fix_scenario() {
@@ -117,6 +126,109 @@ class Searcher {
   PathConsistency& pc() { return pc_; }
 
  private:
+  struct Frame {
+    Edge edge;
+    Relation part, rest;  // the two branches
+    int tried;            // branches tried so far
+    std::size_t mark;
+  };
+
+  // The backtracks the run may make before it restarts; none: no limit.
+  [[nodiscard]] std::uint64_t cutoff(std::uint64_t run) const {
+    switch (strategy_.restarts) {
+      case Restarts::none: return 0;
+      case Restarts::geometric:
+        return static_cast<std::uint64_t>(static_cast<double>(strategy_.cutoff) * std::pow(strategy_.growth, static_cast<double>(run - 1)));
+      case Restarts::luby: return strategy_.cutoff * detail::luby(run);
+    }
+    return 0;
+  }
+
+  // One depth-first run from the root. nullopt: a limit stopped it, or (the budget untouched)
+  // it made `cutoff` backtracks and should restart.
+  std::optional<bool> run_once(std::uint64_t cutoff) {
+    std::uint64_t backtracks = 0;
+    while (true) {
+      std::optional<Edge> e = select();
+      if (!e) return true;
+      Relation label = net_.get(e->first, e->second);
+      Relation part = splitter_.split(label).front();
+      stack_.push_back({*e, part, label & ~part, 0, trail_.mark()});
+      while (!try_next(stack_.back())) {
+        if (!budget_.exhausted().empty()) return std::nullopt;
+        stack_.pop_back();
+        if (stack_.empty()) return false;
+        ++stats_.backtracks;
+        if (cutoff != 0 && ++backtracks >= cutoff) return std::nullopt;
+      }
+    }
+  }
+
+  // The reduced nld-nogoods of the branch being abandoned (Lecoutre, Sais, Tabary and Vidal,
+  // "Recording and minimizing nogoods from restarts", 2007; for qualitative calculi Westphal,
+  // Wölfl and Li 2010): for every decision on the branch that took its second part (the first
+  // was refuted under the decisions above it), the first parts taken above it together with the
+  // refuted part are a nogood. A run is cut off just after a backtrack, so the branch the top
+  // frame took was refuted too: its part joins the nogood as well (and when it was its second
+  // part, both were refuted, and the decisions above it alone are a nogood). False when that
+  // leaves an empty nogood: the network itself is inconsistent.
+  bool record_nogoods() {
+    if (!strategy_.nogoods) return true;
+    std::vector<Decision> positive;
+    for (std::size_t k = 0; k < stack_.size(); ++k) {
+      const Frame& f = stack_[k];
+      const bool top = k + 1 == stack_.size();
+      if (f.tried == 1 && !top) {
+        positive.push_back({f.edge, f.part});
+        continue;
+      }
+      std::vector<Decision> nogood = positive;
+      if (f.tried == 1 || !top) nogood.push_back({f.edge, f.part});
+      if (nogood.empty()) return false;
+      nogoods_.add(std::move(nogood));
+    }
+    stats_.nogoods = nogoods_.size();
+    return true;
+  }
+
+  [[nodiscard]] std::vector<Edge> all_edges() const {
+    std::vector<Edge> out;
+    for (NodeId i = 0; i < n_; ++i) {
+      for (NodeId j = i + 1; j < n_; ++j) out.emplace_back(i, j);
+    }
+    return out;
+  }
+
+  // Propagates the nogoods on the pairs in `changed`, and path consistency after each unit they
+  // force, to a fixpoint. False on a conflict (the changes stay on the trail for the caller).
+  bool propagate_nogoods(std::vector<Edge> changed) {
+    while (!changed.empty() && nogoods_.size() > 0) {
+      const Nogoods::Outcome out = nogoods_.propagate(net_, changed);
+      if (out.conflict) return false;
+      changed.clear();
+      for (const Decision& u : out.units) {
+        const Relation label = net_.get(u.edge.first, u.edge.second);
+        const Relation left = label & ~u.part;
+        if (left == label) continue;  // an earlier unit of this round did it
+        if (left.is_empty()) return false;
+        const std::size_t mark = trail_.mark();
+        trail_.record(u.edge.first, u.edge.second, label);
+        net_.set(u.edge.first, u.edge.second, left);
+        std::array<Edge, 1> one = {u.edge};
+        PcOutcome pc = pc_.propagate(net_, one, &trail_);
+        if (!pc.consistent) {
+          blame(pc);
+          return false;
+        }
+        for (const Trail::Entry& c : trail_.entries().subspan(mark)) {
+          list({c.i, c.j});
+          changed.emplace_back(c.i, c.j);
+        }
+      }
+    }
+    return true;
+  }
+
   [[nodiscard]] std::size_t index(NodeId i, NodeId j) const {
     return i < j ? std::size_t{i} * n_ + j : std::size_t{j} * n_ + i;
   }
@@ -128,17 +240,21 @@ class Searcher {
     if (!listed && !horn_.contains(net_.get(e.first, e.second))) listed = 1, open_.push_back(e);
   }
 
-  // The open pair with the least label weight per conflict; the first listed on ties.
-  [[nodiscard]] std::optional<Edge> select() const {
+  // The open pair with the least label weight per conflict; on ties the first listed, or after
+  // a restart one of the tied pairs at random (each equally likely: reservoir sampling).
+  [[nodiscard]] std::optional<Edge> select() {
     std::optional<Edge> best;
-    std::uint64_t best_weight = 0, best_conflicts = 1;
+    std::uint64_t best_weight = 0, best_conflicts = 1, ties = 0;
     for (Edge e : open_) {
       Relation r = net_.get(e.first, e.second);
       if (horn_.contains(r)) continue;
       auto weight = static_cast<std::uint64_t>(label_weight(r));
       std::uint64_t conflicts = conflicts_[index(e.first, e.second)];
       if (!best || weight * best_conflicts < best_weight * conflicts) {
-        best = e, best_weight = weight, best_conflicts = conflicts;
+        best = e, best_weight = weight, best_conflicts = conflicts, ties = 1;
+      } else if (randomised_ && weight * best_conflicts == best_weight * conflicts &&
+                 std::uniform_int_distribution<std::uint64_t>(0, ties++)(random_) == 0) {
+        best = e;
       }
     }
     return best;
@@ -154,10 +270,13 @@ class Searcher {
       blame(out);
       return false;
     }
-    if (!listed_.empty()) {
-      for (const Trail::Entry& c : trail_.entries().subspan(mark)) list({c.i, c.j});
+    if (listed_.empty()) return true;
+    std::vector<Edge> narrowed;
+    for (const Trail::Entry& c : trail_.entries().subspan(mark)) {
+      list({c.i, c.j});
+      if (nogoods_.size() > 0) narrowed.emplace_back(c.i, c.j);
     }
-    return true;
+    return propagate_nogoods(std::move(narrowed));
   }
 
   // Counts a conflict for each pair of the triangle whose revision emptied a label.
@@ -174,7 +293,6 @@ class Searcher {
   }
 
   // Tries the frame's next branch; false when both failed (the network is as on entry then).
-  template <typename Frame>
   bool try_next(Frame& f) {
     while (f.tried < 2) {
       trail_.undo_to(net_, f.mark);
@@ -199,11 +317,28 @@ class Searcher {
   std::vector<Edge> open_;               // every pair whose label was outside ORD-Horn
   std::vector<std::uint8_t> listed_;     // per pair i < j: in open_
   std::vector<std::uint32_t> conflicts_;  // per pair i < j: 1 + the failures it took part in
+  const SearchStrategy strategy_;
+  std::mt19937_64 random_;
+  bool randomised_ = false;  // ties broken at random: from the first restart on
+  Nogoods nogoods_;
+  std::vector<Frame> stack_;
+  std::size_t root_ = 0;  // the trail's mark where the runs start
 };
 
 }  // namespace
 
 namespace detail {
+
+std::uint64_t luby(std::uint64_t i) {
+  // Luby, Sinclair and Zuckerman (1993): t(i) = 2^(k-1) when i = 2^k - 1, else t(i - 2^(k-1) + 1)
+  // for the k with 2^(k-1) <= i < 2^k - 1. Iterative: i shrinks each time.
+  while (true) {
+    std::uint64_t k = 1;
+    while ((std::uint64_t{1} << k) - 1 < i) ++k;
+    if (i == (std::uint64_t{1} << k) - 1) return std::uint64_t{1} << (k - 1);
+    i -= (std::uint64_t{1} << (k - 1)) - 1;
+  }
+}
 
 SearchResult search(Network net, std::span<const Edge> changed, bool want_scenario, SearchBudget& budget) {
   SearchResult result;

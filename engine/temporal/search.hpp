@@ -12,10 +12,35 @@
 
 namespace aip::temporal {
 
-/// Bounds on a search. A search that reaches one answers `unknown`, never a guess.
+/// When the consistency search starts again from the root (keeping what it learnt): after a
+/// number of backtracks that grows geometrically, or by the Luby sequence (Luby, Sinclair and
+/// Zuckerman 1993), or never. docs/temporal.md describes the search.
+enum class Restarts : std::uint8_t { none, geometric, luby };
+
+[[nodiscard]] std::string_view to_string(Restarts r);
+
+/// How the consistency search runs (not a bound: it changes no verdict, only the time to it).
+struct SearchStrategy {
+  Restarts restarts = Restarts::geometric;
+  std::uint64_t cutoff = 10;  ///< backtracks before the first restart; the Luby sequence's unit
+  double growth = 1.5;        ///< geometric: each run's cutoff is the last one's times this
+  /// Ties between equally good pairs to split are broken by a generator seeded with this after
+  /// the first restart (the first run breaks them by order, so a network decided before any
+  /// restart gets the same answer as without restarts); a given seed gives the same search.
+  std::uint64_t seed = 1;
+  bool nogoods = true;  ///< record nogoods at each restart and propagate them afterwards
+};
+
+/// Bounds on a search. A search that reaches one answers `unknown`, never a guess. The
+/// strategy travels with them through every request that searches.
 struct SearchLimits {
-  std::uint64_t max_nodes = 10'000'000;         ///< search nodes (label choices tried)
-  std::chrono::milliseconds timeout{0};         ///< wall-clock budget; 0 means none
+  SearchLimits(std::uint64_t nodes = 10'000'000, std::chrono::milliseconds time = std::chrono::milliseconds{0},
+                        SearchStrategy how = {})
+      : max_nodes(nodes), timeout(time), strategy(how) {}
+
+  std::uint64_t max_nodes;            ///< search nodes (label choices tried)
+  std::chrono::milliseconds timeout;  ///< wall-clock budget; 0 means none
+  SearchStrategy strategy;
 };
 
 enum class Verdict : std::uint8_t { consistent, inconsistent, unknown };
@@ -24,6 +49,8 @@ enum class Verdict : std::uint8_t { consistent, inconsistent, unknown };
 struct SearchStats {
   std::uint64_t nodes = 0;       ///< label choices tried
   std::uint64_t backtracks = 0;  ///< choices undone after all their parts failed
+  std::uint64_t restarts = 0;    ///< runs started again from the root
+  std::uint64_t nogoods = 0;     ///< nogoods recorded at those restarts
   PcStats pc;                    ///< work done by path consistency
 };
 
@@ -40,6 +67,7 @@ struct SearchResult {
 class SearchBudget {
  public:
   explicit SearchBudget(const SearchLimits& limits);
+  [[nodiscard]] const SearchStrategy& strategy() const { return strategy_; }
   /// Counts one node; false once a limit is reached (and `exhausted()` names it).
   bool spend();
   [[nodiscard]] const std::string& exhausted() const { return exhausted_; }
@@ -48,6 +76,7 @@ class SearchBudget {
   std::uint64_t nodes_left_;
   std::chrono::steady_clock::time_point deadline_;
   bool timed_;
+  SearchStrategy strategy_;
   std::string exhausted_;
 };
 
@@ -57,6 +86,9 @@ class SearchBudget {
 [[nodiscard]] SearchResult find_scenario(const Network& net, const SearchLimits& limits = {});
 
 namespace detail {
+/// The i-th term (i ≥ 1) of the Luby sequence, 1 1 2 1 1 2 4 1 1 2 …: the restart cutoffs of
+/// Restarts::luby in units of SearchStrategy::cutoff.
+[[nodiscard]] std::uint64_t luby(std::uint64_t i);
 /// The search proper, on a network that is path-consistent except around `changed`.
 SearchResult search(Network net, std::span<const Edge> changed, bool want_scenario, SearchBudget& budget);
 }  // namespace detail

@@ -43,6 +43,7 @@ temporal::SearchLimits Driver::search_limits() const {
   temporal::SearchLimits limits;
   limits.max_nodes = options.max_search_nodes != 0 ? options.max_search_nodes : 10'000'000;
   limits.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+  limits.strategy = options.strategy;
   return limits;
 }
 

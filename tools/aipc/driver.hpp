@@ -34,6 +34,7 @@ struct Options {
   std::string output;                ///< -o FILE; empty: standard output
   std::uint64_t max_search_nodes = 0;  ///< 0: each command's own default
   double timeout_seconds = 0;        ///< 0: none
+  temporal::SearchStrategy strategy;  ///< how temporal searches restart
   std::size_t max_input_bytes = 64U << 20U;
   std::size_t max_network_nodes = 4096;
   std::size_t max_files = 1'000;  ///< files one import graph may load

@@ -29,6 +29,19 @@ int main(int argc, char** argv) {
   app.add_option("--max-nodes", o.max_search_nodes, "search-node limit of each request (default: 10000000 for temporal searches, 20000 plan refinements)");
   app.add_option("--timeout", o.timeout_seconds, "time limit of each request in seconds (default: none)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option_function<std::string>(
+         "--restarts",
+         [&o](const std::string& r) {
+           o.strategy.restarts = r == "none"   ? aip::temporal::Restarts::none
+                                 : r == "luby" ? aip::temporal::Restarts::luby
+                                               : aip::temporal::Restarts::geometric;
+         },
+         "how the temporal consistency search restarts: none, geometric or luby (default geometric)")
+      ->check(CLI::IsMember({"none", "geometric", "luby"}));
+  app.add_option("--restart-cutoff", o.strategy.cutoff, "backtracks before the first restart, or the Luby unit (default 10)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.strategy.seed, "seed of the random tie-breaking after a restart (default 1)");
+  app.add_flag_callback("--no-nogoods", [&o] { o.strategy.nogoods = false; }, "restart without recording nogoods");
   app.add_option("--max-input-bytes", o.max_input_bytes, "largest input file read (default 64 MiB)");
   app.add_option("--max-network-nodes", o.max_network_nodes, "largest temporal network read (default 4096 nodes)");
   app.add_option("--max-files", o.max_files, "most .aip files one run loads, imports included (default 1000)")
