@@ -20,15 +20,7 @@ diag::SourceRange declaration(const planner::PlanStep& s) {
 
 diag::SourceRange origin(const planner::Plan& p, int step) {
   const planner::PlanStep& st = p.steps[static_cast<std::size_t>(step)];
-  if (st.parent >= 0) {
-    const planner::PlanStep& parent = p.steps[static_cast<std::size_t>(st.parent)];
-    if (parent.task) {
-      for (const model::Subtask& sub : parent.task->subtasks) {
-        if (sub.label == st.label) return sub.where;
-      }
-    }
-  }
-  return declaration(st);
+  return st.subtask ? st.subtask->where : declaration(st);
 }
 
 std::string within(const planner::Plan& p, int step) {

@@ -52,9 +52,16 @@ void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned) 
   const model::Problem& problem = *planned.problem;
   if (r.status == planner::PlanResult::Status::limit) {
     auto b = diags.report(diag::DiagId::plan_limit, problem.where, problem.name, r.limit, r.open);
-    if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, {}, r.failure);
+    if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, r.failure_where, r.failure);
   } else if (r.status == planner::PlanResult::Status::no_plan) {
-    diags.report(diag::DiagId::plan_none, problem.where, problem.name, r.failure);
+    // At the condition that could not be achieved when the planner knows it (a goal condition,
+    // or the subgoal of a step), with a note at the problem; else at the problem.
+    if (!r.failure_where.valid()) {
+      diags.report(diag::DiagId::plan_none, problem.where, problem.name, r.failure);
+      return;
+    }
+    diags.report(diag::DiagId::plan_none, r.failure_where, problem.name, r.failure)
+        .note(diag::DiagId::note_while_planning, problem.where, problem.name);
   }
 }
 
