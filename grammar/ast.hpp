@@ -208,8 +208,17 @@ struct Problem : Located {
 
 using Decl = x3::variant<Import, Primitive, Characteristic, Constraint, Instance, Task, Problem>;
 
+/// A declaration left out for a syntax error: its keyword and the name it gives itself.
+struct Unparsed {
+  std::string kind;  ///< primitive | characteristic | object | agent | task | problem
+  Identifier name;
+};
+
 struct File {
   std::vector<Decl> decls;
+  /// Declarations left out for a syntax error (`characteristic pcb …`): the analyser does not
+  /// report their names as unknown where they are used.
+  std::vector<Unparsed> unparsed;
 };
 
 }  // namespace aip::grammar::ast

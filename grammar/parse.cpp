@@ -46,6 +46,24 @@ const char* next_declaration(const char* p, const char* end) {
   return end;
 }
 
+// The declaration starting at `p` and the name it gives itself (`task NAME …`), if it names one.
+std::optional<ast::Unparsed> declared_name(const char* start, const char* p, const char* end) {
+  std::string_view keyword(p, tokens::scan_name(p, end));
+  if (keyword != "primitive" && keyword != "characteristic" && keyword != "object" && keyword != "agent" &&
+      keyword != "task" && keyword != "problem")
+    return std::nullopt;
+  const char* q = skip(p + keyword.size(), end);
+  std::string name;
+  std::size_t n = tokens::scan_identifier{}(q, end, name);
+  if (n == 0) return std::nullopt;
+  ast::Unparsed decl;
+  decl.kind = keyword;
+  decl.name.name = std::move(name);
+  decl.name.begin = static_cast<std::uint32_t>(q - start);
+  decl.name.end = static_cast<std::uint32_t>(q - start + static_cast<std::ptrdiff_t>(n));
+  return decl;
+}
+
 // The offset of the first byte that does not start or continue a valid UTF-8 sequence.
 std::optional<std::uint32_t> invalid_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
@@ -159,6 +177,7 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
       auto offset = static_cast<std::uint32_t>(before - start);
       diags.report(diag::DiagId::parse_expected_declaration, token_range(offset), describe_token(text, offset));
     }
+    if (auto name = declared_name(start, before, end)) out.unparsed.push_back(std::move(*name));
     it = skip(next_declaration(before, end), end);
   }
   return out;

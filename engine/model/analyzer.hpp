@@ -131,13 +131,19 @@ class Analyzer {
     if (where.valid()) b.note(id, where, std::forward<Args>(args)...);
   }
   std::vector<std::string> names_of_kind(const std::string& kind) const;
+  /// True if `name`, not found, can be declared nowhere: every file was read, and no declaration
+  /// of that name was left out for a syntax error.
+  [[nodiscard]] bool surely_undeclared(const std::string& name) const {
+    return every_import_loaded_ && unparsed_.count(name) == 0;
+  }
   /// Reports `name`, which is not found, with the nearest of `candidates` if one is close (`suggest`,
   /// else `plain`); `owner…` come before the name in the message. Nothing is reported when a file
-  /// could not be read: the name may be declared there.
+  /// could not be read (the name may be declared there) or when a declaration of that name was
+  /// left out for a syntax error.
   template <typename... Owner>
   void report_unknown(diag::DiagId plain, diag::DiagId suggest, SourceRange at, const std::string& name,
                       const std::vector<std::string>& candidates, const Owner&... owner) {
-    if (every_import_loaded_) report_nearest(plain, suggest, at, name, candidates, owner...);
+    if (surely_undeclared(name)) report_nearest(plain, suggest, at, name, candidates, owner...);
   }
   /// The same, whatever was read: for what no other file can declare (a label, a property of a
   /// characteristic whose bases are all known).
@@ -182,6 +188,8 @@ class Analyzer {
   std::set<const Characteristic*> cut_;  ///< linearisations left at {c, entity} after an error
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
   bool every_import_loaded_ = true;
+  std::set<std::string> unparsed_;     ///< names of declarations left out for a syntax error
+  bool unparsed_characteristic_ = false;  ///< one of them a characteristic, whose properties are unknown
 };
 
 }  // namespace aip::model::detail

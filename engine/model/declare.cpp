@@ -148,6 +148,10 @@ void Analyzer::report_unknown_base(const ast::Identifier& id, bool& heir_incompl
 
 void Analyzer::declare(const LoadedFile& f) {
   file_ = f.id;
+  for (const ast::Unparsed& u : f.ast.unparsed) {
+    unparsed_.insert(u.name.name);
+    unparsed_characteristic_ = unparsed_characteristic_ || u.kind == "characteristic";
+  }
   for (const ast::Decl& d : f.ast.decls) {
     if (const auto* p = boost::get<ast::Primitive>(&d)) {
       if (!claim(p->name.name, range(p->name), "primitive")) continue;

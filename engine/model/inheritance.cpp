@@ -265,6 +265,7 @@ std::optional<Type> Analyzer::property_anywhere(const std::string& attr, SourceR
     }
   }
   if (!found) {
+    if (unparsed_characteristic_) return std::nullopt;  // the characteristic left out may declare it
     report_unknown(diag::DiagId::sema_no_property_anywhere, diag::DiagId::sema_no_property_anywhere_suggest, at, attr,
                    all_property_names());
     return std::nullopt;

@@ -446,7 +446,8 @@ std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, Sc
   }
   // A symbol against an object reference: the name may be an object declared elsewhere.
   if (rhs.type.kind == Type::Kind::symbol && lhs.type.kind == Type::Kind::object) {
-    if (every_import_loaded_) diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
+    if (surely_undeclared(rhs.path.root.value.text))
+      diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
     return std::nullopt;
   }
   if (lhs.type.kind == Type::Kind::symbol && rhs.path.root.kind == Term::Kind::object && rhs.path.attrs.empty()) {

@@ -138,6 +138,11 @@ TEST(Recovery, OneErrorPerBrokenDeclarationAndTheGoodOnesKept) {
   EXPECT_EQ(as<ast::Constraint>(p.file.decls[2])->primitive.name, "push");
   EXPECT_EQ(as<ast::Instance>(p.file.decls[3])->name.name, "last");
   EXPECT_EQ(testing::check_invariants(p), "");
+  // The broken declarations that name themselves are kept by name, for the analyser.
+  std::vector<std::string> unparsed;
+  for (const ast::Unparsed& u : p.file.unparsed) unparsed.push_back(u.kind + " " + std::string(p.span(u.name)));
+  EXPECT_EQ(unparsed, (std::vector<std::string>{"object broken-1", "characteristic broken-2", "task broken-3",
+                                                "problem broken-4"}));
 }
 
 // The property tests and the fuzzer rely on this check to catch a `>` before a parser without words.

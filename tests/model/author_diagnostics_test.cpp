@@ -128,6 +128,24 @@ TEST(RootCause, APerformWhoseCallHasAnErrorIsStillAPerform) {
   EXPECT_EQ(a.messages(), "6:21: unknown task or primitive 'grap'; did you mean 'grasp'?\n");
 }
 
+TEST(RootCause, ADeclarationLeftOutForASyntaxErrorIsNotReportedWhereItIsUsed) {
+  Analysed a(
+      "characteristic physical-object { mass : mass }\n"
+      "characteristic pcb : physical-object { depth : = 3 }\n"
+      "primitive grasp(O? : physical-object)\n"
+      "object board-7 : pcb { mass = 0.4 kg  depth = 0.2 m }\n"
+      "task t(B? : pcb) { g : grasp(B?) }\n"
+      "task u(B? : physical-object) { a : grasp(B? }\n"
+      "problem p { perform u(board-7) }\n"
+      "problem q { perform v(board-7) }\n");
+  // The two syntax errors, and the one name that is unknown whatever the broken text meant.
+  EXPECT_EQ(a.messages(),
+            "2:48: expected a type, found '='\n"
+            "6:45: expected ',' or ')', found '}'\n"
+            "8:21: unknown task or primitive 'v'; did you mean 't'?\n");
+  EXPECT_TRUE(a.instance("board-7").incomplete);
+}
+
 /// Files in a fresh folder, removed afterwards.
 class RootCauseFiles : public ::testing::Test {
  protected:
