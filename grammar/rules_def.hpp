@@ -253,8 +253,7 @@ auto const emit_lines_def = ('{' > *string_lit > close_lines) | x3::repeat(1)[st
 auto const backend_name_def = tokens::identifier_token;
 auto const emitted_primitive_def = tokens::identifier_token;
 auto const emit_def = kw("emit") > backend_name > emitted_primitive > param_list > emit_lines;
-auto const member_def = constraint | can | emit | property | assignment |
-                        (x3::omit[identifier] > after_property_name);
+auto const member_def = constraint | can | emit | property | assignment | (x3::omit[identifier] > after_property_name);
 auto const members_def = '{' > *member > close_members;
 auto const characteristic_def = kw("characteristic") > identifier > -(':' > name_list) > -members;
 auto const instance_kind_def = kw_text("object") | kw_text("agent");
@@ -292,13 +291,12 @@ BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, qua
                     self_ref, path_root, path, triple, scalar, set_items, set_lit, operand, element_type, type_ref,
                     compare_op, condition, block_kind, block, param, params, param_list, import_path, import_decl,
                     primitive_decl, constraint, property, assignment, primitive_names, can, emit_lines, emit, member,
-                    members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args,
-                    call, subtask, relation_name, base_relation, relation_names, relation_set, link_target, link,
-                    task_member, task, state_kind, state_block, perform, agent_names, agent_list, problem_member,
-                    problem, decl)
+                    members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args, call,
+                    subtask, relation_name, base_relation, relation_names, relation_set, link_target, link, task_member,
+                    task, state_kind, state_block, perform, agent_names, agent_list, problem_member, problem, decl)
 BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions,
-                    close_blocks, close_members, close_lines, close_task, close_problem, open_call,
-                    after_property_name, after_label, keyword_label, keyword_subtask, link_source)
+                    close_blocks, close_members, close_lines, close_task, close_problem, open_call, after_property_name,
+                    after_label, keyword_label, keyword_subtask, link_source)
 
 }  // namespace rules
 

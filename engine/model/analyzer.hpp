@@ -188,7 +188,7 @@ class Analyzer {
   std::set<const Characteristic*> cut_;  ///< linearisations left at {c, entity} after an error
   Characteristic* entity_ = nullptr;  ///< the implicit root of every characteristic
   bool every_import_loaded_ = true;
-  std::set<std::string> unparsed_;     ///< names of declarations left out for a syntax error
+  std::set<std::string> unparsed_;        ///< names of declarations left out for a syntax error
   bool unparsed_characteristic_ = false;  ///< one of them a characteristic, whose properties are unknown
 };
 

@@ -259,7 +259,8 @@ std::optional<Type> Analyzer::property_anywhere(const std::string& attr, SourceR
   for (const Characteristic& c : model_.characteristics) {
     for (const Property& p : c.own_properties) {
       if (p.name != attr) continue;
-      if (found && !(found->kind == p.type.kind && found->dimension == p.type.dimension && found->is_set == p.type.is_set))
+      if (found &&
+          !(found->kind == p.type.kind && found->dimension == p.type.dimension && found->is_set == p.type.is_set))
         ambiguous = true;
       if (!found) found = p.type;
     }

@@ -27,8 +27,8 @@ bool accepts(const Type& param, const Type& arg) {
 /// Where one variable of a scope is written, in the order written.
 struct Occurrences {
   std::vector<const ast::Variable*> at;
-  bool bound = false;    ///< a parameter, or introduced with a type (`New? : part`)
-  bool in_call = false;  ///< written in a subtask's arguments
+  bool bound = false;     ///< a parameter, or introduced with a type (`New? : part`)
+  bool in_call = false;   ///< written in a subtask's arguments
   bool in_error = false;  ///< written in a call that has an error, which is reported first
 };
 using Uses = std::map<std::string, Occurrences>;
@@ -105,7 +105,8 @@ void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std
     }
     const Occurrences& other = uses.at(it->second);
     auto b = diags_.report(diag::DiagId::sema_single_use_suggest, range(at), name, scope, it->second);
-    bool parameter = std::any_of(params.begin(), params.end(), [&](const ast::Param& p) { return p.var.name == it->second; });
+    bool parameter =
+        std::any_of(params.begin(), params.end(), [&](const ast::Param& p) { return p.var.name == it->second; });
     if (parameter) b.note(diag::DiagId::note_declared_here, range(*other.at.front()), it->second + "?");
     else b.note(diag::DiagId::note_variable_used_here, range(*other.at.front()), it->second);
   }
@@ -233,8 +234,8 @@ void Analyzer::analyse_links(Task& t, const std::vector<const ast::Link*>& links
   for (const Subtask& s : t.subtasks) labels.push_back(s.label);
   auto node = [&](const ast::Identifier& id) -> std::optional<temporal::NodeId> {
     if (auto n = t.network.find(id.name)) return n;
-    report_nearest(diag::DiagId::sema_unknown_label, diag::DiagId::sema_unknown_label_suggest, range(id), id.name, labels,
-                   t.name);
+    report_nearest(diag::DiagId::sema_unknown_label, diag::DiagId::sema_unknown_label_suggest, range(id), id.name,
+                   labels, t.name);
     return std::nullopt;
   };
   for (const ast::Link* l : links) {

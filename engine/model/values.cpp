@@ -141,8 +141,7 @@ void Analyzer::report_unknown_unit(const ast::Quantity& q, const Type& expected)
   std::optional<Dimension> measured;
   if (expected.kind == Type::Kind::quantity) measured = expected.dimension;
   std::vector<std::string> units = unit_names(measured);
-  if (auto s = support::closest(q.unit, units))
-    diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
+  if (auto s = support::closest(q.unit, units)) diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
   else if (measured) diags_.report(diag::DiagId::sema_unknown_unit, at, q.unit, to_string(*measured), joined(units));
   else diags_.report(diag::DiagId::sema_unknown_unit_any, at, q.unit, joined(units));
 }

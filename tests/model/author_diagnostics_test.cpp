@@ -42,8 +42,8 @@ TEST(UnknownUnit, SuggestsAUnitOfTheSameDimension) {
             "2:25: unknown unit 'kgs'; did you mean 'kg'?\n"
             "2:43: unknown unit 'inch'; the units of length are m, cm, mm, km\n"
             "2:61: unknown unit 'lb'; the units are kg, g, m, cm, mm, km, N, kN, rad, deg, s, ms, min, h, Nm, mNm\n");
-  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_unknown_unit_suggest", "sema_unknown_unit",
-                                               "sema_unknown_unit_any"}));
+  EXPECT_EQ(a.ids(),
+            (std::vector<std::string>{"sema_unknown_unit_suggest", "sema_unknown_unit", "sema_unknown_unit_any"}));
 }
 
 TEST(UnknownUnit, InConditionsAndArgumentsTheOtherSideGivesTheDimension) {
@@ -106,8 +106,7 @@ TEST(RootCause, AnUnknownBaseLeavesItsHeirsAndTheirUsesUnreported) {
              "task other(O? : physical-object) { s : seat(O?) }\n"
              "problem p { init { board-7.held = no } perform seat(board-7) }\n"
              "problem q { perform grasp(board-7) }\n");
-  EXPECT_EQ(a.messages(),
-            "5:25: unknown characteristic 'physical-objet'; did you mean 'physical-object'?\n");
+  EXPECT_EQ(a.messages(), "5:25: unknown characteristic 'physical-objet'; did you mean 'physical-object'?\n");
   EXPECT_TRUE(a.characteristic("my-pcb").incomplete);
   EXPECT_TRUE(a.characteristic("my-board").incomplete);
   EXPECT_TRUE(a.instance("board-7").incomplete);
@@ -183,12 +182,11 @@ TEST_F(RootCauseFiles, AMissingModuleIsTheOneErrorForTheNamesItMightDeclare) {
   Analysed a(std::vector<std::string>{main}, SemaOptions{});
   // What a missing module might declare is not reported; what none could is: a property of a
   // characteristic whose bases are all known, and a subtask label.
-  EXPECT_EQ(a.messages(),
-            "2:8: cannot find module 'tasks'\n"
-            "  2:8: note: searched " + root_.string() + "\n"
-            "4:39: 'board-7' has no property 'slot'\n"
-            "4:54: 'board-7' has no property 'colour'\n"
-            "11:9: task 'swap' has no subtask 'x'; did you mean 'r'?\n");
+  std::string searched = "  2:8: note: searched " + root_.string() + "\n";
+  EXPECT_EQ(a.messages(), "2:8: cannot find module 'tasks'\n" + searched +
+                              "4:39: 'board-7' has no property 'slot'\n"
+                              "4:54: 'board-7' has no property 'colour'\n"
+                              "11:9: task 'swap' has no subtask 'x'; did you mean 'r'?\n");
 }
 
 TEST_F(RootCauseFiles, WithEveryModuleFoundUnknownNamesAreReported) {
@@ -294,11 +292,11 @@ TEST(SingleUse, InAConstraint) {
 
 // The rule was chosen so that nothing shipped warns: every warning there would be a false one.
 TEST(SingleUse, NoShippedFileWarns) {
-  for (const char* file : {"stdlib/primitives.aip", "stdlib/objects.aip", "stdlib/agents.aip", "stdlib/tasks.aip",
-                           "agents/puma-560.aip", "agents/dual-arm-robot.aip", "agents/dexterous-robot.aip",
-                           "agents/crew.aip", "agents/simulator.aip", "examples/replace-pcb.aip",
-                           "examples/replace-pump.aip", "examples/change-filter.aip", "examples/swap-oru.aip",
-                           "docs/tutorial/lamp.aip", "docs/tutorial/bench-arm.aip"}) {
+  for (const char* file :
+       {"stdlib/primitives.aip", "stdlib/objects.aip", "stdlib/agents.aip", "stdlib/tasks.aip", "agents/puma-560.aip",
+        "agents/dual-arm-robot.aip", "agents/dexterous-robot.aip", "agents/crew.aip", "agents/simulator.aip",
+        "examples/replace-pcb.aip", "examples/replace-pump.aip", "examples/change-filter.aip", "examples/swap-oru.aip",
+        "docs/tutorial/lamp.aip", "docs/tutorial/bench-arm.aip"}) {
     SemaOptions options;
     options.include_dirs = {AIP_SOURCE_DIR};
     Analysed a(std::vector<std::string>{std::string(AIP_SOURCE_DIR) + "/" + file}, options);
