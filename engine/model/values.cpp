@@ -141,8 +141,7 @@ void Analyzer::report_unknown_unit(const ast::Quantity& q, const Type& expected)
   std::optional<Dimension> measured;
   if (expected.kind == Type::Kind::quantity) measured = expected.dimension;
   std::vector<std::string> units = unit_names(measured);
-  if (auto s = support::closest(q.unit, units))
-    diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
+  if (auto s = support::closest(q.unit, units)) diags_.report(diag::DiagId::sema_unknown_unit_suggest, at, q.unit, *s);
   else if (measured) diags_.report(diag::DiagId::sema_unknown_unit, at, q.unit, to_string(*measured), joined(units));
   else diags_.report(diag::DiagId::sema_unknown_unit_any, at, q.unit, joined(units));
 }
@@ -446,7 +445,8 @@ std::optional<Condition> Analyzer::analyse_condition(const ast::Condition& c, Sc
   }
   // A symbol against an object reference: the name may be an object declared elsewhere.
   if (rhs.type.kind == Type::Kind::symbol && lhs.type.kind == Type::Kind::object) {
-    if (every_import_loaded_) diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
+    if (surely_undeclared(rhs.path.root.value.text))
+      diags_.report(diag::DiagId::sema_unknown_name, rhs.path.where, rhs.path.root.value.text);
     return std::nullopt;
   }
   if (lhs.type.kind == Type::Kind::symbol && rhs.path.root.kind == Term::Kind::object && rhs.path.attrs.empty()) {
