@@ -1,6 +1,6 @@
 # libaip: the engine. Public headers are included as <aip/STAGE/...>; in the build tree an include
 # folder of links maps aip/STAGE onto engine/STAGE, and installation copies them to the same names.
-set(AIP_STAGES diag support temporal model planner translate codegen pipeline)
+set(AIP_STAGES diag support temporal model planner translate codegen pipeline pddl statespace)
 set(AIP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${AIP_INCLUDE_ROOT}/aip)
 foreach(stage IN LISTS AIP_STAGES)
@@ -49,6 +49,17 @@ add_library(aip
   planner/world.cpp
   planner/check.cpp
   planner/planner.cpp
+  pddl/sexpr.cpp
+  pddl/detail/reader.cpp
+  pddl/parse_domain.cpp
+  pddl/parse_problem.cpp
+  pddl/task.cpp
+  pddl/plan_file.cpp
+  pddl/validate.cpp
+  statespace/ground.cpp
+  statespace/state.cpp
+  statespace/relaxed.cpp
+  statespace/search.cpp
   translate/physical.cpp
   translate/binding.cpp
   translate/step_constraints.cpp

@@ -1,0 +1,79 @@
+// Loading PDDL text or the shared benchmark suite for the tests, with diagnostics at hand.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "aip/diag/render.hpp"
+#include "aip/pddl/pddl.hpp"
+#include "aip/pddl/validate.hpp"
+#include "aip/statespace/ground.hpp"
+#include "aip/statespace/search.hpp"
+
+namespace aip::pddl::testing {
+
+struct Loaded {
+  diag::SourceManager sources;
+  diag::DiagnosticEngine diags;
+  std::optional<Task> task;
+
+  [[nodiscard]] std::string listing() const {
+    std::ostringstream out;
+    diag::render_text(out, sources, diags.diagnostics());
+    return out.str();
+  }
+};
+
+inline std::unique_ptr<Loaded> load_text(const std::string& domain, const std::string& problem) {
+  auto l = std::make_unique<Loaded>();
+  auto d = l->sources.add("domain.pddl", domain);
+  auto p = l->sources.add("problem.pddl", problem);
+  l->task = load_task(l->sources, d, p, l->diags);
+  return l;
+}
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The benchmark suite beside the repository (../shared/pddl), or empty if it is absent.
+inline std::filesystem::path suite_dir() {
+  std::filesystem::path dir = std::filesystem::path(AIP_SOURCE_DIR) / ".." / "shared" / "pddl";
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path{};
+}
+
+inline std::unique_ptr<Loaded> load_files(const std::filesystem::path& domain, const std::filesystem::path& problem) {
+  auto l = std::make_unique<Loaded>();
+  auto d = l->sources.add(domain.string(), read_file(domain));
+  auto p = l->sources.add(problem.string(), read_file(problem));
+  l->task = load_task(l->sources, d, p, l->diags);
+  return l;
+}
+
+/// Searches with default options (no time limit) after grounding.
+inline statespace::SearchResult solve(const Task& t, statespace::GroundTask& g,
+                                      statespace::SearchOptions o = {}) {
+  g = statespace::ground(t, std::chrono::steady_clock::time_point::max(), 1'000'000).task;
+  return statespace::search(g, o);
+}
+
+/// The plan as validator steps, through the IPC text and back (as `aipc pddl validate` reads it).
+inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const statespace::SearchResult& r) {
+  std::vector<std::string> names;
+  for (statespace::ActionId a : r.plan) names.push_back(g.name(*l.task, a));
+  auto f = l.sources.add("plan.txt", write_plan(names));
+  auto steps = read_plan(l.sources, f, l.diags);
+  if (!steps) return false;
+  return validate(*l.task, *steps, {f, 0, 1}, l.diags);
+}
+
+}  // namespace aip::pddl::testing
