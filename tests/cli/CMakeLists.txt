@@ -96,3 +96,9 @@ add_test(NAME docs.backends
                  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/backends_doc
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.cmake)
 set_tests_properties(docs.backends PROPERTIES LABELS "cli;docs")
+
+# A handful of the shared IPC suite's tasks (../shared/pddl, beside the clone) solved and validated.
+add_test(NAME aipc.pddl_suite_tasks
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DSUITE=${PROJECT_SOURCE_DIR}/../shared/pddl
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pddl_suite -P ${PROJECT_SOURCE_DIR}/tests/pddl/suite_tasks.cmake)
+set_tests_properties(aipc.pddl_suite_tasks PROPERTIES LABELS "cli;pddl" SKIP_REGULAR_EXPRESSION "skipped: no benchmark suite" TIMEOUT 600)

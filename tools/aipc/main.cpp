@@ -7,6 +7,7 @@
 #include "compile_commands.hpp"
 #include "driver.hpp"
 #include "language_commands.hpp"
+#include "pddl_commands.hpp"
 #include "plan_commands.hpp"
 #include "temporal_commands.hpp"
 #include "translate_commands.hpp"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   aip::cli::add_plan_commands(app, driver, exit_code);
   aip::cli::add_translate_commands(app, driver, exit_code);
   aip::cli::add_compile_commands(app, driver, exit_code);
+  aip::cli::add_pddl_commands(app, driver, exit_code);
 
   try {
     app.parse(argc, argv);

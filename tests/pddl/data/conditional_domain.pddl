@@ -1,0 +1,6 @@
+(define (domain switches)
+  (:requirements :strips :conditional-effects)
+  (:predicates (on ?s) (lamp-lit))
+  (:action flip :parameters (?s)
+    :precondition (on ?s)
+    :effect (when (on ?s) (lamp-lit))))

@@ -1,0 +1,5 @@
+(define (problem both-doors)
+  (:domain lock)
+  (:objects front back - door)
+  (:init (have-key))
+  (:goal (and (open front) (open back))))

@@ -1,0 +1,145 @@
+// The pddl commands: solve (ground, then search), validate (apply a plan step by step), export.
+#include "pddl_commands.hpp"
+
+#include <chrono>
+#include <memory>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "aip/pddl/pddl.hpp"
+#include "aip/pddl/validate.hpp"
+#include "aip/statespace/ground.hpp"
+#include "aip/statespace/search.hpp"
+
+namespace aip::cli {
+
+namespace {
+
+struct PddlArgs {
+  std::string domain;
+  std::string problem;
+  std::string plan;
+  std::string search = "auto";
+  bool stats = false;
+};
+
+// Loads and parses the domain and the problem; an exit code when that failed.
+std::variant<pddl::Task, int> load(Driver& d, const PddlArgs& args) {
+  auto dom = d.load(args.domain);
+  auto prob = d.load(args.problem);
+  std::optional<pddl::Task> task;
+  if (dom && prob) task = pddl::load_task(d.sources, *dom, *prob, d.diags);
+  if (!task) {
+    d.flush_diagnostics();
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
+  }
+  return std::move(*task);
+}
+
+statespace::Limits limits(const Driver& d) {
+  statespace::Limits l;
+  if (d.options.max_search_nodes != 0) l.max_nodes = d.options.max_search_nodes;
+  l.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(d.options.timeout_seconds * 1000));
+  return l;
+}
+
+int solve(Driver& d, const PddlArgs& args) {
+  auto loaded = load(d, args);
+  if (auto* code = std::get_if<int>(&loaded)) return *code;
+  const pddl::Task& task = std::get<pddl::Task>(loaded);
+  const auto start = std::chrono::steady_clock::now();
+  statespace::SearchOptions o;
+  o.limits = limits(d);
+  // auto: h_FF with preferred operators, the configuration that solves most of the IPC STRIPS
+  // benchmarks (docs/pddl.md).
+  o.heuristic = args.search == "gbfs-add" ? statespace::HeuristicKind::add : statespace::HeuristicKind::ff;
+  const auto deadline = o.limits.timeout.count() > 0 ? start + o.limits.timeout : std::chrono::steady_clock::time_point::max();
+  statespace::GroundResult g = statespace::ground(task, deadline, o.limits.max_ground_actions);
+  const double ground_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  statespace::SearchResult r;
+  if (g.stopped == statespace::Limit::none) {
+    if (o.limits.timeout.count() > 0) {
+      o.limits.timeout = std::max(std::chrono::milliseconds(1), std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    }
+    r = statespace::search(g.task, o);
+  } else {
+    r.limit = g.stopped;
+  }
+  if (args.stats) {
+    const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    fmt::print(stderr, "grounding: {} atoms, {} actions, {} static facts folded, {:.1f} ms\n", g.task.atoms.size(),
+               g.task.actions.size(), g.task.static_facts, ground_ms);
+    fmt::print(stderr, "search ({}): {} expanded, {} evaluated, {} generated, {} states, initial h {}, {:.1f} ms\n",
+               args.search == "gbfs-add" ? "gbfs-add" : "gbfs-ff", r.stats.expanded, r.stats.evaluated,
+               r.stats.generated, r.stats.states, r.stats.initial_h, total_ms - ground_ms);
+  }
+  if (r.outcome == statespace::Outcome::unsolvable) {
+    d.diags.report(diag::DiagId::pddl_no_plan, task.problem_where, task.problem_name,
+                   g.task.goal_unreachable ? "the goal cannot be reached even when deletes are ignored"
+                                           : fmt::format("all {} reachable states were searched", r.stats.states));
+    d.flush_diagnostics();
+    return static_cast<int>(Exit::negative);
+  }
+  if (r.outcome == statespace::Outcome::limit) {
+    d.diags.report(diag::DiagId::pddl_search_stopped, task.problem_where, task.problem_name, to_string(r.limit),
+                   r.stats.expanded, r.stats.states);
+    d.flush_diagnostics();
+    return static_cast<int>(Exit::undecided);
+  }
+  std::vector<std::string> steps;
+  for (statespace::ActionId a : r.plan) steps.push_back(g.task.name(task, a));
+  bool written = d.emit(pddl::write_plan(steps));
+  d.flush_diagnostics();
+  return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
+}
+
+int validate(Driver& d, const PddlArgs& args) {
+  auto loaded = load(d, args);
+  if (auto* code = std::get_if<int>(&loaded)) return *code;
+  const pddl::Task& task = std::get<pddl::Task>(loaded);
+  auto file = d.load(args.plan);
+  std::optional<std::vector<pddl::PlanStep>> plan;
+  if (file) plan = pddl::read_plan(d.sources, *file, d.diags);
+  if (!plan) {
+    d.flush_diagnostics();
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
+  }
+  const auto& text = d.sources.file(*file).text();
+  const auto end = static_cast<std::uint32_t>(text.size());
+  // The goal failure is reported at the last step (or the file's start for an empty plan).
+  diag::SourceRange at_end = plan->empty() ? diag::SourceRange{*file, 0, std::min<std::uint32_t>(end, 1)} : plan->back().where;
+  if (!pddl::validate(task, *plan, at_end, d.diags)) {
+    d.flush_diagnostics();
+    return static_cast<int>(Exit::negative);
+  }
+  bool written = d.emit(fmt::format("valid: {} steps reach the goal of '{}'\n", plan->size(), task.problem_name));
+  d.flush_diagnostics();
+  return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
+}
+
+}  // namespace
+
+void add_pddl_commands(CLI::App& app, Driver& driver, int& exit_code) {
+  CLI::App* group = app.add_subcommand("pddl", "PDDL tasks: solve them, validate plans, export .aip problems");
+  group->require_subcommand(1);
+  auto args = std::make_shared<PddlArgs>();
+
+  CLI::App* solve_cmd = group->add_subcommand("solve", "a plan for a PDDL task, in the IPC plan format");
+  solve_cmd->add_option("DOMAIN", args->domain, "the domain file")->required();
+  solve_cmd->add_option("PROBLEM", args->problem, "the problem file")->required();
+  solve_cmd->add_option("--search", args->search,
+                        "gbfs-ff (h_FF), gbfs-add (h_add) or auto (default: auto, which is gbfs-ff); both lazy, "
+                        "with preferred operators")
+      ->check(CLI::IsMember({"gbfs-ff", "gbfs-add", "auto"}));
+  solve_cmd->add_flag("--stats", args->stats, "print grounding and search statistics on standard error");
+  solve_cmd->callback([&driver, &exit_code, args] { exit_code = solve(driver, *args); });
+
+  CLI::App* val = group->add_subcommand("validate", "check a plan against a PDDL task, step by step");
+  val->add_option("DOMAIN", args->domain, "the domain file")->required();
+  val->add_option("PROBLEM", args->problem, "the problem file")->required();
+  val->add_option("PLAN", args->plan, "the plan file (IPC format)")->required();
+  val->callback([&driver, &exit_code, args] { exit_code = validate(driver, *args); });
+}
+
+}  // namespace aip::cli
