@@ -56,6 +56,8 @@ add_library(aip
   pddl/task.cpp
   pddl/plan_file.cpp
   pddl/validate.cpp
+  pddl/export.cpp
+  pddl/map_back.cpp
   statespace/ground.cpp
   statespace/state.cpp
   statespace/relaxed.cpp

@@ -102,3 +102,9 @@ add_test(NAME aipc.pddl_suite_tasks
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DSUITE=${PROJECT_SOURCE_DIR}/../shared/pddl
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pddl_suite -P ${PROJECT_SOURCE_DIR}/tests/pddl/suite_tasks.cmake)
 set_tests_properties(aipc.pddl_suite_tasks PROPERTIES LABELS "cli;pddl" SKIP_REGULAR_EXPRESSION "skipped: no benchmark suite" TIMEOUT 600)
+
+# Every shipped goal problem exported to PDDL, solved, validated, mapped back and checked.
+add_test(NAME aipc.pddl_export_round_trip
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pddl_export -P ${PROJECT_SOURCE_DIR}/tests/pddl/export_round_trip.cmake)
+set_tests_properties(aipc.pddl_export_round_trip PROPERTIES LABELS "cli;pddl" TIMEOUT 600)

@@ -72,6 +72,33 @@ TEST(PddlSearch, NodeLimitIsReported) {
   EXPECT_EQ(r.limit, statespace::Limit::nodes);
 }
 
+TEST(PddlSearch, TimeLimitStopsPromptly) {
+  // 16 switches, and a goal that wants switch 0 on and off at once: reachable with deletes
+  // ignored, so every one of the 65,536 states would be searched without the limit.
+  std::string objects;
+  std::string init;
+  for (int i = 0; i < 16; ++i) {
+    objects += fmt::format(" s{}", i);
+    init += fmt::format(" (off s{})", i);
+  }
+  auto l = testing::load_text(
+      "(define (domain switches) (:predicates (on ?s) (off ?s))"
+      " (:action up :parameters (?s) :precondition (off ?s) :effect (and (on ?s) (not (off ?s))))"
+      " (:action down :parameters (?s) :precondition (on ?s) :effect (and (off ?s) (not (on ?s)))))",
+      "(define (problem p) (:domain switches) (:objects" + objects + ") (:init" + init +
+          ") (:goal (and (on s0) (off s0))))");
+  ASSERT_TRUE(l->task) << l->listing();
+  statespace::GroundTask g;
+  statespace::SearchOptions o;
+  o.limits.timeout = std::chrono::milliseconds(20);
+  const auto start = std::chrono::steady_clock::now();
+  auto r = testing::solve(*l->task, g, o);
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(r.outcome, Outcome::limit);
+  EXPECT_EQ(r.limit, statespace::Limit::time);
+  EXPECT_LT(elapsed, std::chrono::milliseconds(500));
+}
+
 TEST(PddlSearch, SmallSuiteTasksGiveValidPlans) {
   const auto dir = testing::suite_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/pddl is absent: the benchmark suite is not beside the repository";

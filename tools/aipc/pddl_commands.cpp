@@ -2,21 +2,26 @@
 #include "pddl_commands.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <variant>
 
 #include <fmt/format.h>
 
+#include "aip/pddl/export.hpp"
 #include "aip/pddl/pddl.hpp"
 #include "aip/pddl/validate.hpp"
 #include "aip/statespace/ground.hpp"
 #include "aip/statespace/search.hpp"
+#include "aip/support/file.hpp"
 
 namespace aip::cli {
 
 namespace {
 
 struct PddlArgs {
+  std::vector<std::string> files;  ///< export, check: the .aip files
+  std::string aip_problem;         ///< export, check: --problem
   std::string domain;
   std::string problem;
   std::string plan;
@@ -118,6 +123,99 @@ int validate(Driver& d, const PddlArgs& args) {
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
 
+// The .aip side of export and check: the compilation loaded and the problem's world.
+struct AipProblem {
+  std::unique_ptr<pipeline::Compilation> c;
+  const model::Problem* problem = nullptr;
+  planner::World world;
+};
+
+std::variant<AipProblem, int> load_aip(Driver& d, const PddlArgs& args) {
+  AipProblem a;
+  a.c = std::make_unique<pipeline::Compilation>(d.pipeline_options());
+  if (!a.c->load(args.files)) {
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(a.c->unreadable() ? Exit::no_input : Exit::data_error);
+  }
+  a.problem = a.c->problem(args.aip_problem);
+  if (a.problem == nullptr) {
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(Exit::usage);
+  }
+  if (a.problem->goal.empty()) {
+    a.c->diagnostics().report(diag::DiagId::pddl_export_no_goal, a.problem->where, a.problem->name);
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(Exit::data_error);
+  }
+  a.world = planner::make_world(a.c->domain(), *a.problem);
+  return a;
+}
+
+int export_pddl(Driver& d, const PddlArgs& args) {
+  if (d.options.output.empty() || d.options.output == "-") {
+    d.diags.report(diag::DiagId::bad_command_line, {}, "pddl export writes two files: name their folder with -o DIR");
+    d.flush_diagnostics();
+    return static_cast<int>(Exit::usage);
+  }
+  auto loaded = load_aip(d, args);
+  if (auto* code = std::get_if<int>(&loaded)) return *code;
+  AipProblem& a = std::get<AipProblem>(loaded);
+  pddl::Exported e = pddl::export_problem(a.c->domain(), a.world, a.problem->name);
+  const std::filesystem::path dir(d.options.output);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  for (const auto& [name, text] : {std::pair{"domain.pddl", &e.domain}, std::pair{"problem.pddl", &e.problem}}) {
+    const std::string path = (dir / name).string();
+    if (auto err = support::write_file_atomically(path, *text)) {
+      d.diags.report(diag::DiagId::cannot_write, {}, path, *err);
+      d.flush_diagnostics(*a.c);
+      return static_cast<int>(Exit::cannot_create);
+    }
+  }
+  fmt::print("wrote {}/domain.pddl ({} actions) and {}/problem.pddl for '{}'\n", dir.string(), e.actions.size(),
+             dir.string(), a.problem->name);
+  if (!e.skipped.empty()) {
+    std::string names;
+    for (const std::string& s : e.skipped) names += (names.empty() ? "" : ", ") + s;
+    fmt::print("primitives with no effect on any object of the problem, not exported: {}\n", names);
+  }
+  d.flush_diagnostics(*a.c);
+  return static_cast<int>(Exit::ok);
+}
+
+// Maps a PDDL plan of the export back to .aip steps and runs the .aip plan checker on them.
+int check_exported(Driver& d, const PddlArgs& args) {
+  auto loaded = load_aip(d, args);
+  if (auto* code = std::get_if<int>(&loaded)) return *code;
+  AipProblem& a = std::get<AipProblem>(loaded);
+  pddl::Exported e = pddl::export_problem(a.c->domain(), a.world, a.problem->name);
+  auto file = d.load(args.plan);
+  std::optional<std::vector<pddl::PlanStep>> plan;
+  if (file) plan = pddl::read_plan(d.sources, *file, d.diags);
+  if (!plan) {
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
+  }
+  std::vector<planner::GroundCondition> goals;
+  std::string error;
+  auto ground = pddl::map_back(a.c->domain(), a.world, e, *plan, goals, error);
+  if (!ground) {
+    d.diags.report(diag::DiagId::pddl_export_bad_plan, {*file, 0, 0}, error);
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(Exit::data_error);
+  }
+  planner::CheckResult r = planner::check_plan(a.c->domain(), a.world.initial, *ground, goals);
+  if (!r.ok) {
+    a.c->diagnostics().report(diag::DiagId::pddl_export_rejected, a.problem->where, a.problem->name, r.failure);
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(Exit::negative);
+  }
+  bool written = d.emit(fmt::format("accepted by the .aip checker: {} steps reach the goal of '{}'\n",
+                                    ground->steps.size(), a.problem->name));
+  d.flush_diagnostics(*a.c);
+  return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
+}
+
 }  // namespace
 
 void add_pddl_commands(CLI::App& app, Driver& driver, int& exit_code) {
@@ -140,6 +238,17 @@ void add_pddl_commands(CLI::App& app, Driver& driver, int& exit_code) {
   val->add_option("PROBLEM", args->problem, "the problem file")->required();
   val->add_option("PLAN", args->plan, "the plan file (IPC format)")->required();
   val->callback([&driver, &exit_code, args] { exit_code = validate(driver, *args); });
+
+  CLI::App* ex = group->add_subcommand("export", "an .aip problem with a goal as DIR/domain.pddl and DIR/problem.pddl (-o DIR)");
+  ex->add_option("FILE", args->files, ".aip files")->required();
+  ex->add_option("--problem", args->aip_problem, "the problem (needed when the files define several)");
+  ex->callback([&driver, &exit_code, args] { exit_code = export_pddl(driver, *args); });
+
+  CLI::App* chk = group->add_subcommand("check", "map a plan of an exported problem back to .aip steps and check it");
+  chk->add_option("FILE", args->files, ".aip files")->required();
+  chk->add_option("--problem", args->aip_problem, "the problem (needed when the files define several)");
+  chk->add_option("--plan", args->plan, "the PDDL plan of the export (IPC format)")->required();
+  chk->callback([&driver, &exit_code, args] { exit_code = check_exported(driver, *args); });
 }
 
 }  // namespace aip::cli
