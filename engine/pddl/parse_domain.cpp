@@ -94,19 +94,7 @@ void section(const Reader& r, const Sexpr& s, DomainDef& d) {
 
 std::optional<DomainDef> parse_domain(const diag::SourceManager& sources, diag::FileId file,
                                       diag::DiagnosticEngine& diags) {
-  std::vector<Sexpr> top = read_sexprs(sources, file, diags);
-  if (diags.has_errors()) return std::nullopt;
-  Reader r(diags);
-  try {
-    DomainDef d;
-    d.name = r.define_header(top, {file, 0, 0}, "domain").text;
-    d.where = top.front().where;
-    const auto& items = top.front().items;
-    for (std::size_t i = 2; i < items.size(); ++i) section(r, items[i], d);
-    return d;
-  } catch (const detail::Stop&) {
-    return std::nullopt;
-  }
+  return detail::read_define<DomainDef>(sources, file, diags, "domain", section, [](const Reader&, const Sexpr&, DomainDef&) {});
 }
 
 }  // namespace aip::pddl

@@ -51,21 +51,11 @@ void section(const Reader& r, const Sexpr& s, ProblemDef& p) {
 
 std::optional<ProblemDef> parse_problem(const diag::SourceManager& sources, diag::FileId file,
                                         diag::DiagnosticEngine& diags) {
-  std::vector<Sexpr> top = read_sexprs(sources, file, diags);
-  if (diags.has_errors()) return std::nullopt;
-  Reader r(diags);
-  try {
-    ProblemDef p;
-    p.name = r.define_header(top, {file, 0, 0}, "problem").text;
-    p.where = top.front().where;
-    const auto& items = top.front().items;
-    for (std::size_t i = 2; i < items.size(); ++i) section(r, items[i], p);
-    if (p.domain.empty()) r.expected_more(top.front(), "'(:domain NAME)'");
-    if (p.goal_where.file == diag::no_file) r.expected_more(top.front(), "'(:goal …)'");
-    return p;
-  } catch (const detail::Stop&) {
-    return std::nullopt;
-  }
+  return detail::read_define<ProblemDef>(sources, file, diags, "problem", section,
+                                         [](const Reader& r, const Sexpr& define, const ProblemDef& p) {
+                                           if (p.domain.empty()) r.expected_more(define, "'(:domain NAME)'");
+                                           if (!p.goal_where.valid()) r.expected_more(define, "'(:goal …)'");
+                                         });
 }
 
 }  // namespace aip::pddl

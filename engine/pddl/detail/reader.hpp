@@ -2,6 +2,7 @@
 // the refusal of features outside the fragment. Each failure reports one error and throws Stop.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -44,5 +45,26 @@ class Reader {
  private:
   diag::DiagnosticEngine* diags_;
 };
+
+/// Reads `(define (KIND NAME) SECTION…)` from `file`: `section(reader, item, def)` for each
+/// section, then `finish(reader, define_list, def)`; nullopt after the one error reported.
+template <typename Def, typename Section, typename Finish>
+std::optional<Def> read_define(const diag::SourceManager& sources, diag::FileId file, diag::DiagnosticEngine& diags,
+                               std::string_view kind, Section section, Finish finish) {
+  std::vector<Sexpr> top = read_sexprs(sources, file, diags);
+  if (diags.has_errors()) return std::nullopt;
+  Reader r(diags);
+  try {
+    Def def;
+    def.name = r.define_header(top, {file, 0, 0}, kind).text;
+    def.where = top.front().where;
+    const auto& items = top.front().items;
+    for (std::size_t i = 2; i < items.size(); ++i) section(r, items[i], def);
+    finish(r, top.front(), def);
+    return def;
+  } catch (const Stop&) {
+    return std::nullopt;
+  }
+}
 
 }  // namespace aip::pddl::detail
