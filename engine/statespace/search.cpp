@@ -130,8 +130,9 @@ class Search {
       const std::uint64_t bytes = registry_.bytes() + (regular_.size() + preferred_queue_.size()) * sizeof(Entry) +
                                   (parent_.capacity() + via_.capacity()) * 4;
       if (bytes > o_.limits.max_state_bytes) return Limit::memory;
-      if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return Limit::time;
     }
+    // Before every evaluation: reading the clock costs far less than one evaluation.
+    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return Limit::time;
     return Limit::none;
   }
 
