@@ -58,6 +58,7 @@ add_library(aip
   pddl/validate.cpp
   pddl/export.cpp
   pddl/map_back.cpp
+  pddl/lift.cpp
   statespace/ground.cpp
   statespace/state.cpp
   statespace/relaxed.cpp

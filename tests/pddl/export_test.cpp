@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "aip/pddl/export.hpp"
+#include "aip/pddl/lift.hpp"
 #include "aip/pipeline/compilation.hpp"
 #include "support.hpp"
 
@@ -54,6 +55,20 @@ TEST_P(RoundTrip, ExportSolveMapBackCheck) {
   ASSERT_FALSE(goals.empty());
   planner::CheckResult check = planner::check_plan(d, world.initial, *plan, goals);
   EXPECT_TRUE(check.ok) << check.failure;
+  // Lifted into a partial order, the plan is still accepted, in every scenario the checker tries.
+  planner::GroundPlan partial = *plan;
+  Lifted lifted = lift(*plan);
+  partial.network = lifted.network;
+  const std::size_t n = plan->steps.size();
+  EXPECT_LE(lifted.ordered, n * (n - 1) / 2);
+  planner::CheckOptions thorough;
+  thorough.scenarios = 16;
+  thorough.orders = 16;
+  planner::CheckResult pc = planner::check_plan(d, world.initial, partial, goals, thorough);
+  EXPECT_TRUE(pc.ok) << pc.failure;
+  if (std::string(s.problem) == "replace-boards-2-and-7") {
+    EXPECT_LT(lifted.ordered, n * (n - 1) / 2);  // the two boards' grasps and carries need no order
+  }
   // The checker is not a formality: the plan without its last step fails it.
   planner::GroundPlan shorter = *plan;
   shorter.steps.pop_back();

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "aip/pddl/export.hpp"
+#include "aip/pddl/lift.hpp"
 #include "aip/pddl/pddl.hpp"
 #include "aip/pddl/validate.hpp"
 #include "aip/statespace/ground.hpp"
@@ -204,14 +205,20 @@ int check_exported(Driver& d, const PddlArgs& args) {
     d.flush_diagnostics(*a.c);
     return static_cast<int>(Exit::data_error);
   }
+  // The total order lifted into the partial order its causal links need, as the .aip
+  // pipeline's plans are: the checker tries several scenarios and linearisations of it.
+  pddl::Lifted lifted = pddl::lift(*ground);
+  ground->network = lifted.network;
   planner::CheckResult r = planner::check_plan(a.c->domain(), a.world.initial, *ground, goals);
   if (!r.ok) {
     a.c->diagnostics().report(diag::DiagId::pddl_export_rejected, a.problem->where, a.problem->name, r.failure);
     d.flush_diagnostics(*a.c);
     return static_cast<int>(Exit::negative);
   }
-  bool written = d.emit(fmt::format("accepted by the .aip checker: {} steps reach the goal of '{}'\n",
-                                    ground->steps.size(), a.problem->name));
+  const std::size_t n = ground->steps.size();
+  bool written = d.emit(fmt::format("accepted by the .aip checker: {} steps reach the goal of '{}', partially "
+                                    "ordered ({} of {} pairs ordered)\n",
+                                    n, a.problem->name, lifted.ordered, n * (n - 1) / 2));
   d.flush_diagnostics(*a.c);
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
