@@ -49,20 +49,6 @@ add_library(aip
   planner/world.cpp
   planner/check.cpp
   planner/planner.cpp
-  pddl/sexpr.cpp
-  pddl/detail/reader.cpp
-  pddl/parse_domain.cpp
-  pddl/parse_problem.cpp
-  pddl/task.cpp
-  pddl/plan_file.cpp
-  pddl/validate.cpp
-  pddl/export.cpp
-  pddl/map_back.cpp
-  pddl/lift.cpp
-  statespace/ground.cpp
-  statespace/state.cpp
-  statespace/relaxed.cpp
-  statespace/search.cpp
   translate/physical.cpp
   translate/binding.cpp
   translate/step_constraints.cpp
@@ -94,6 +80,20 @@ add_library(aip
   temporal/io/lexer.cpp
   temporal/io/read.cpp
   temporal/io/write.cpp
+  pddl/sexpr.cpp
+  pddl/detail/reader.cpp
+  pddl/parse_domain.cpp
+  pddl/parse_problem.cpp
+  pddl/task.cpp
+  pddl/plan_file.cpp
+  pddl/validate.cpp
+  pddl/export.cpp
+  pddl/map_back.cpp
+  pddl/lift.cpp
+  statespace/ground.cpp
+  statespace/state.cpp
+  statespace/relaxed.cpp
+  statespace/search.cpp
 )
 add_library(aip::aip ALIAS aip)
 target_include_directories(aip PUBLIC
