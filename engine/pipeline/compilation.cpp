@@ -17,9 +17,9 @@ std::vector<std::string> shipped_agent_files(const std::string& data_root) {
   const std::filesystem::path dir = std::filesystem::path(data_root) / "agents";
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     if (e.path().extension() != ".aip") continue;
-    // Relative to the working folder when that is shorter, as files given on a command line are.
+    // Relative to the working folder, as files given on a command line are.
     const std::string rel = std::filesystem::proximate(e.path(), ec).string();
-    out.push_back(!ec && rel.size() < e.path().string().size() ? rel : e.path().string());
+    out.push_back(ec ? e.path().string() : rel);
   }
   std::sort(out.begin(), out.end());
   return out;

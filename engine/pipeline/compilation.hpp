@@ -151,8 +151,8 @@ class Compilation {
   bool unreadable_ = false;
 };
 
-/// The shipped agent models in `data_root/agents/`, sorted, relative to the working folder when
-/// that is shorter (as files named on a command line are).
+/// The shipped agent models in `data_root/agents/`, sorted, relative to the working folder (as
+/// files named on a command line are).
 [[nodiscard]] std::vector<std::string> shipped_agent_files(const std::string& data_root);
 
 }  // namespace aip::pipeline

@@ -17,7 +17,9 @@ PUMP = "examples/replace-pump.aip"
 
 
 def aipc(*args):
-    return subprocess.run([AIPC, *args], capture_output=True, text=True, check=False)
+    # aipc carries its own sanitizer runtime: the one preloaded for the interpreter is not for it.
+    env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+    return subprocess.run([AIPC, *args], capture_output=True, text=True, check=False, env=env)
 
 
 def board(agent="puma-560"):
