@@ -95,8 +95,8 @@ struct Plugin {
   std::string extension; ///< of the main output file: `.v2`, `.txt`
   std::vector<OptionSpec> options;
   std::function<std::unique_ptr<Backend>()> make;
-  /// The documents it writes besides Document::program (json and dot: the plan and the
-  /// translation too, for `aipc plan|translate --format`).
+  /// The documents it writes: every backend Document::program; json and dot also the plan and
+  /// the translation, for `aipc plan|translate --format`.
   std::vector<Document> documents{Document::program};
   /// How an argument of an agent's `emit KEY …` instruction is written for this backend
   /// (VAL II: an object's location name, millimetres, degrees); unset: as the model writes it.

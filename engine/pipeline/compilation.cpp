@@ -25,6 +25,17 @@ std::vector<std::string> shipped_agent_files(const std::string& data_root) {
   return out;
 }
 
+namespace {
+
+// `a, b, c`: the names to choose from, for a diagnostic.
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
 Compilation::Compilation(Options options)
     : options_(std::move(options)), own_sources_(std::make_unique<diag::SourceManager>()), sources_(own_sources_.get()) {
   find_data_root();
@@ -88,9 +99,7 @@ const model::Problem* Compilation::problem(std::string_view name) {
   if (m.problems.empty()) {
     diags_.report(diag::DiagId::plan_no_problem, {});
   } else {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    diags_.report(diag::DiagId::plan_which_problem, {}, m.problems.size(), list);
+    diags_.report(diag::DiagId::plan_which_problem, {}, m.problems.size(), joined(names));
   }
   return nullptr;
 }
@@ -119,9 +128,7 @@ const model::Instance* Compilation::agent(std::string_view name) {
   if (auto s = support::closest(name, names)) {
     diags_.report(diag::DiagId::translate_unknown_agent_suggest, {}, name, *s);
   } else {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    diags_.report(diag::DiagId::translate_unknown_agent, {}, name, list.empty() ? "none is defined" : list);
+    diags_.report(diag::DiagId::translate_unknown_agent, {}, name, names.empty() ? "none is defined" : joined(names));
   }
   return nullptr;
 }
@@ -153,9 +160,7 @@ const codegen::Plugin* Compilation::target(std::string_view key) {
   if (auto s = support::closest(key, keys)) {
     diags_.report(diag::DiagId::compile_unknown_target_suggest, {}, key, *s);
   } else {
-    std::string list;
-    for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
-    diags_.report(diag::DiagId::compile_unknown_target, {}, key, list);
+    diags_.report(diag::DiagId::compile_unknown_target, {}, key, joined(keys));
   }
   return nullptr;
 }

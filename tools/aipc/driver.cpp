@@ -39,10 +39,14 @@ void Driver::print(const diag::SourceManager& from, diag::DiagnosticEngine& engi
   engine.clear();
 }
 
+std::chrono::milliseconds Driver::timeout() const {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+}
+
 temporal::SearchLimits Driver::search_limits() const {
   temporal::SearchLimits limits;
   limits.max_nodes = options.max_search_nodes != 0 ? options.max_search_nodes : 10'000'000;
-  limits.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+  limits.timeout = timeout();
   limits.strategy = options.strategy;
   return limits;
 }
@@ -64,7 +68,7 @@ pipeline::Options Driver::pipeline_options() const {
   o.sema = sema_options();
   o.data_root = o.sema.installed_root;
   if (options.max_search_nodes != 0) o.planner.max_nodes = options.max_search_nodes;
-  o.planner.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+  o.planner.timeout = timeout();
   return o;
 }
 

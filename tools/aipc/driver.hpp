@@ -58,6 +58,8 @@ class Driver {
   /// True if an error was reported, printed or not.
   [[nodiscard]] bool had_errors() const { return printed_errors_ + diags.error_count() > 0; }
   [[nodiscard]] temporal::SearchLimits search_limits() const;
+  /// --timeout as the limits take it; 0: none.
+  [[nodiscard]] std::chrono::milliseconds timeout() const;
   /// Options of semantic analysis: -I, the installed stdlib, --verbose, limits.
   [[nodiscard]] model::SemaOptions sema_options() const;
   /// Options of a compilation: those of analysis, and the planner's limits.

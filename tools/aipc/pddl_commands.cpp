@@ -46,7 +46,7 @@ std::variant<pddl::Task, int> load(Driver& d, const PddlArgs& args) {
 statespace::Limits limits(const Driver& d) {
   statespace::Limits l;
   if (d.options.max_search_nodes != 0) l.max_nodes = d.options.max_search_nodes;
-  l.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(d.options.timeout_seconds * 1000));
+  l.timeout = d.timeout();
   return l;
 }
 
