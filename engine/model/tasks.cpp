@@ -50,10 +50,9 @@ void count(const ast::Operand& operand, Uses& uses, bool in_call) {
   }
 }
 
-}  // namespace
-
-void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
-                                const std::vector<WrittenCall>& calls, const std::string& scope) {
+/// Every variable of a scope: its parameters, its conditions and the arguments of its subtasks.
+Uses uses_in(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+             const std::vector<WrittenCall>& calls) {
   Uses uses;
   for (const ast::Param& p : params) {
     count(p.var, uses, false);
@@ -71,44 +70,53 @@ void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std
       if (v && arg.type) uses[v->name].bound = true;  // a new object the planner is to choose
       if (v && !c.ok) uses[v->name].in_error = true;
     }
+  return uses;
+}
+
+}  // namespace
+
+void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std::vector<const ast::Block*>& blocks,
+                                const std::vector<WrittenCall>& calls, const std::string& scope) {
+  Uses uses = uses_in(params, blocks, calls);
   std::vector<std::string> names;
   for (const auto& [name, o] : uses) names.push_back(name);
-  auto single = [&](const std::string& name) {
-    const Occurrences& o = uses.at(name);
-    return o.at.size() == 1 && !o.bound;
-  };
+  auto single = [&](const Occurrences& o) { return o.at.size() == 1 && !o.bound; };
   // The variable a single use is likely a misspelling of: near it, and sharing more than it
   // differs in (`Bn?` and `Bin?`, not `X?` and `D?`).
   std::map<std::string, std::string> meant;
   for (const std::string& name : names) {
-    if (!single(name)) continue;
+    if (!single(uses.at(name))) continue;
     auto s = support::closest(name, names);
     if (s && support::edit_distance(name, *s) < std::min(name.size(), s->size())) meant[name] = *s;
   }
-  for (const std::string& name : names) {
+  // Written once in a condition, a variable states that some value exists (`O?.mount = M?`): it
+  // is a likely mistake only beside a variable it is near. A subtask's argument is the planner's
+  // to choose, and means it only with a type. A call's own error is reported first.
+  auto warned = [&](const std::string& name) {
     const Occurrences& o = uses.at(name);
-    // Written once in a condition, a variable states that some value exists (`O?.mount = M?`):
-    // it is a likely mistake only beside a variable it is near. A subtask's argument is the
-    // planner's to choose, and means it only with a type.
-    if (!single(name) || o.in_error || (!o.in_call && !meant.count(name))) continue;
-    const ast::Variable& at = *uses.at(name).at.front();
+    return single(o) && !o.in_error && (o.in_call || meant.count(name));
+  };
+  for (const std::string& name : names) {
+    if (!warned(name)) continue;
+    const Occurrences& o = uses.at(name);
+    const ast::Variable& at = *o.at.front();
     // Two single uses that are near each other are one mistake: it is reported at the later one.
-    bool later_one_reported = std::any_of(meant.begin(), meant.end(), [&](const auto& m) {
-      return m.second == name && single(m.first) && uses.at(m.first).at.front()->begin > at.begin;
+    bool later_one_warned = std::any_of(meant.begin(), meant.end(), [&](const auto& m) {
+      return m.second == name && warned(m.first) && uses.at(m.first).at.front()->begin > at.begin;
     });
-    if (later_one_reported) continue;
+    if (later_one_warned) continue;
     auto it = meant.find(name);
     if (it == meant.end()) {
       auto b = diags_.report(diag::DiagId::sema_single_use, range(at), name, scope);
-      if (uses.at(name).in_call) b.note(diag::DiagId::note_single_use_typed, range(at), name);
+      if (o.in_call) b.note(diag::DiagId::note_single_use_typed, range(at), name);
       continue;
     }
-    const Occurrences& other = uses.at(it->second);
+    const ast::Variable& other = *uses.at(it->second).at.front();
     auto b = diags_.report(diag::DiagId::sema_single_use_suggest, range(at), name, scope, it->second);
     bool parameter =
         std::any_of(params.begin(), params.end(), [&](const ast::Param& p) { return p.var.name == it->second; });
-    if (parameter) b.note(diag::DiagId::note_declared_here, range(*other.at.front()), it->second + "?");
-    else b.note(diag::DiagId::note_variable_used_here, range(*other.at.front()), it->second);
+    if (parameter) b.note(diag::DiagId::note_declared_here, range(other), it->second + "?");
+    else b.note(diag::DiagId::note_variable_used_here, range(other), it->second);
   }
 }
 
