@@ -269,6 +269,19 @@ TEST(SingleUse, WhatIsMeantToBeWrittenOnceDoesNotWarn) {
   EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_unknown_callable_suggest"})) << a.messages();
 }
 
+// The pair is reported at the later use only if that one is warned about: not in a broken call.
+TEST(SingleUse, ThePairIsReportedAtTheEarlierUseWhenTheLaterIsInACallWithAnError) {
+  Analysed a(std::string(discard_world) +
+             "task t(O? : part) {\n"
+             "  preconditions { O?.spares = Store? }\n"
+             "  lose : relese(Stor?)\n"
+             "}\n");
+  EXPECT_EQ(a.messages(),
+            "8:10: unknown task or primitive 'relese'; did you mean 'release'?\n"
+            "7:31: 'Store?' is used only once in task 't'; did you mean 'Stor?'?\n"
+            "  8:17: note: 'Stor?' is used here\n");
+}
+
 TEST(SingleUse, SingleLettersAreNotNearEachOther) {
   Analysed a(std::string(discard_world) +
              "task t(O? : part) { preconditions { O?.spares = S?  O?.discard = D? } g : grasp(O?) }\n");
