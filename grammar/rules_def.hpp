@@ -10,9 +10,7 @@
 #include "aip/grammar/rules.hpp"
 #include "aip/grammar/tokens.hpp"
 
-namespace aip::grammar {
-
-namespace rules {
+namespace aip::grammar::rules {
 
 using tokens::kw;
 using tokens::kw_text;
@@ -279,6 +277,4 @@ BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close
                     close_blocks, close_members, close_lines, close_task, close_problem, open_call, unknown_unit, after_property_name,
                     after_label)
 
-}  // namespace rules
-
-}  // namespace aip::grammar
+}  // namespace aip::grammar::rules

@@ -3,7 +3,7 @@
 # Idempotent; costs one dpkg query when everything is already present.
 # Usage: scripts/install-deps.sh [--build] [PACKAGE...]
 #   --build: only what building aipc needs (the README's first command), not the tests' tools;
-#   PACKAGE: extra packages a script needs, e.g. the fuzzer's clang.
+#   PACKAGE: extra packages a script needs, e.g. the fuzzer's clang or tidy.sh's clang-tidy-14.
 set -euo pipefail
 
 # What building aipc needs, then what the tests need besides.

@@ -4,9 +4,9 @@
 # the README's test command and CI's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# clang builds the tests (with libFuzzer's runtime, so that one build serves the fuzzer too);
-# g++ builds the README's first command.
-scripts/install-deps.sh clang-14 libclang-rt-14-dev
+# clang builds the tests (with libFuzzer's runtime, so that one build serves the fuzzer too) and
+# clang-tidy checks the sources; g++ builds the README's first command.
+scripts/install-deps.sh clang-14 libclang-rt-14-dev clang-tidy-14
 cxx=$(command -v clang++-14 || command -v clang++)
 build=${AIP_TEST_BUILD_DIR:-build-test}
 jobs=$(nproc)
@@ -16,6 +16,9 @@ jobs=$(nproc)
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' \
   -DAIP_WERROR=ON -DAIP_SANITIZE='address;undefined' -DAIP_BUILD_FUZZERS=ON >/dev/null
 cmake --build "$build" -j"$jobs"
+# The curated clang-tidy checks (.clang-tidy) over the engine, grammar and tools, on this build's
+# compile commands; a finding fails the test command.
+scripts/tidy.sh "$build"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600

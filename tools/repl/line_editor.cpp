@@ -3,7 +3,7 @@
 #include "line_editor.hpp"
 
 #include <editline/readline.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX declares sigaction here
 
 #include <csignal>
 #include <cstdlib>

@@ -295,7 +295,7 @@ class SimBackend final : public Backend {
     if (options.text("output") == "commands") return {stream.dump(2) + "\n", {}};
     const std::string title = fmt::format("{} for {}", in.problem.name, in.translation->agent->name);
     std::string page = replaced(page_template, "@@TITLE@@", html_escaped(title));
-    page = replaced(std::move(page), "@@COMMANDS@@", script_safe(stream.dump()));
+    page = replaced(page, "@@COMMANDS@@", script_safe(stream.dump()));
     return {std::move(page), {{".commands.json", stream.dump(2) + "\n", "the simulator's command stream"}}};
   }
 };
