@@ -17,7 +17,9 @@ start=$(date +%s)
 # .clang-tidy's WarningsAsErrors, are printed with their source line.
 status=0
 run-clang-tidy-14 -p "$build" -j2 -quiet "^$root/(engine|grammar|tools)/" >"$build/tidy.log" 2>&1 || status=$?
-grep -v '^clang-tidy-14 \|^[0-9]* warnings\? generated\.$\|^Suppressed \|^Use -header-filter\|^$' "$build/tidy.log" || true
+# run-clang-tidy always asks for colours: strip them, and the lines that only say what ran.
+sed 's/\x1b\[[0-9;]*m//g' "$build/tidy.log" |
+  grep -v '^clang-tidy-14 \|^[0-9]* warnings\? generated\.$\|^Suppressed \|^Use -header-filter\|^$' || true
 echo "tidy.sh: $(grep -c '^clang-tidy-14 ' "$build/tidy.log") files in $(( $(date +%s) - start )) s:" \
      "$([ "$status" -eq 0 ] && echo clean || echo "findings (full log: $build/tidy.log)")" >&2
 exit "$status"
