@@ -10,9 +10,7 @@
 #include "aip/grammar/rules.hpp"
 #include "aip/grammar/tokens.hpp"
 
-namespace aip::grammar {
-
-namespace rules {
+namespace aip::grammar::rules {
 
 using tokens::kw;
 using tokens::kw_text;
@@ -298,6 +296,4 @@ BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close
                     close_blocks, close_members, close_lines, close_task, close_problem, open_call, after_property_name,
                     after_label, keyword_label, keyword_subtask, link_source)
 
-}  // namespace rules
-
-}  // namespace aip::grammar
+}  // namespace aip::grammar::rules
