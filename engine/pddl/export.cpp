@@ -67,7 +67,7 @@ class Exporter {
   void expand_all() {
     for (const model::Primitive& p : d_.model.primitives) {
       bool any = false;
-      auto add = [&](std::vector<std::optional<ConstId>> args, const std::string& suffix) {
+      auto add = [&](const std::vector<std::optional<ConstId>>& args, const std::string& suffix) {
         planner::Expansion e = planner::expand_primitive(d_, p, args);
         if (!e.error.empty() || e.nodes.empty() || e.nodes[0].effects.empty()) return;
         out_.actions.push_back({sanitize(p.name) + suffix, &p, std::move(e), {}});

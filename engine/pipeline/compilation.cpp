@@ -138,7 +138,7 @@ const Planned& Compilation::plan(const model::Problem& problem) {
   Planned& out = plans_.emplace_back();
   out.problem = &problem;
   out.world = planner::make_world(d, problem);
-  out.result = planner::make_plan(d, out.world, options_.planner);
+  out.result = planner::make_plan(d, out.world, planner::PlannerOptions{options_.planner, options_.planner_observer});
   if (!out.found()) report_plan_failure(diags_, out);
   return out;
 }

@@ -43,6 +43,9 @@ struct Options {
   bool shipped_agents = true;
   /// The planner's limits; 20,000 refinements by default, as aipc documents.
   planner::PlannerLimits planner{20'000, std::chrono::milliseconds{0}, 5'000};
+  /// Told of every refinement, dead end and backtrack of each plan's search (not owned; it must
+  /// outlive the compilation's plans); null: none. planner::PlanTrace prints them.
+  planner::PlanObserver* planner_observer = nullptr;
 };
 
 /// A problem's agent-independent plan (found, or the nearest partial plan and why it failed).

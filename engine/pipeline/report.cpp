@@ -40,7 +40,7 @@ void note_chain(diag::DiagnosticEngine::Builder& b, const planner::Domain& d, co
   if (performed) {
     b.note(diag::DiagId::note_step_from, problem.perform->where, text(top));
   } else {
-    if (top != step) b.note(diag::DiagId::note_called_from, codegen::origin(p, top), text(top));
+    // The planner inserted `top` for a condition: nothing calls it, so the chain ends at the goal.
     b.note(diag::DiagId::note_planned_for, problem.where, text(top), problem.name);
   }
 }

@@ -1,3 +1,4 @@
+// The independent plan checker: ground steps, their network fixed to scenarios, every endpoint order executed.
 #include "aip/planner/check.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Interning symbols and constants, and comparing values under a condition's operator.
 #include "aip/planner/term.hpp"
 
 #include <fmt/format.h>

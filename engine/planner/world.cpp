@@ -1,3 +1,4 @@
+// Making a problem's world: its objects, the initial state and the goal as literals.
 #include "aip/planner/world.hpp"
 
 #include <fmt/format.h>

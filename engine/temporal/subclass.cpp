@@ -138,8 +138,8 @@ OrdHornSplitter::OrdHornSplitter() {
   std::vector<std::uint16_t> seen(relation_count, 0);  // seen[m] == r: m already gathered for r
   std::vector<Bits> gathered;
   std::vector<Relation> chosen;
-  maximal.reserve(4 * relation_count);
-  parts_.reserve(3 * relation_count);  // 20752 parts in all
+  maximal.reserve(std::size_t{4} * relation_count);
+  parts_.reserve(std::size_t{3} * relation_count);  // 20752 parts in all
   offset_.reserve(relation_count + 1);
   offset_.push_back(0);
   for (unsigned bits = 0; bits < relation_count; ++bits) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <memory>
 #include <tuple>
 
@@ -22,6 +23,7 @@ struct PlanArgs {
   std::string problem;
   std::string format = "text";
   bool explain = false;
+  bool trace = false;  ///< the search's refinements on standard error
 };
 
 }  // namespace
@@ -189,7 +191,10 @@ int plan_problem(Driver& d, pipeline::Compilation& c, const std::vector<std::str
 namespace {
 
 int plan(Driver& d, const PlanArgs& args) {
-  pipeline::Compilation c(d.pipeline_options());
+  pipeline::Options options = d.pipeline_options();
+  planner::PlanTrace trace(std::cerr);
+  if (args.trace) options.planner_observer = &trace;
+  pipeline::Compilation c(options);
   const pipeline::Planned* planned = nullptr;
   if (int code = plan_problem(d, c, args.files, {}, args.problem, planned); code >= 0) return code;
   const planner::Domain& domain = c.domain();
@@ -228,6 +233,7 @@ void add_plan_commands(CLI::App& app, Driver& driver, int& exit_code) {
   pl->add_option("--problem", args->problem, "the problem to plan (needed when the files define several)");
   pl->add_option("--format", args->format, "text, json or dot (Graphviz: a cluster per higher-level task)")
       ->check(CLI::IsMember({"text", "json", "dot"}));
+  pl->add_flag("--trace", args->trace, "print each refinement, dead end and backtrack of the search on standard error");
   pl->callback([&driver, &exit_code, args] { exit_code = plan(driver, *args); });
 
   auto why = std::make_shared<PlanArgs>();

@@ -3,7 +3,7 @@
 #include <functional>
 #include <sstream>
 
-#include "aip/model/sema.hpp"
+#include "aip/pipeline/compilation.hpp"
 #include "aip/support/file.hpp"
 #include "aip/temporal/dot.hpp"
 #include "aip/temporal/io/network_file.hpp"
@@ -91,17 +91,17 @@ bool merge(Session& s, const temporal::ParsedNetwork& p, std::size_t& undecided)
 // `load FILE.aip`: analyses the file and adds the network of every task in it, each subtask a
 // node named TASK.LABEL, each link an assertion at its line.
 void load_task_networks(Session& s, const Invocation& inv, const Word& path) {
-  diag::DiagnosticEngine diags;
-  model::Model m = model::analyse({path.text}, s.sources().files(), diags, s.sema_options());
-  s.report(diags.diagnostics());
-  if (diags.has_errors()) {
+  pipeline::Compilation c(s.compilation_options(), s.sources().files());
+  const bool loaded = c.load({path.text});
+  s.report(c.diagnostics().diagnostics());
+  if (!loaded) {
     s.report(diag::DiagId::repl_nothing_loaded, inv.line, path.text);
     return;
   }
   s.last_aip = path.text;
   AssertionNetwork merged = s.network();
   std::size_t tasks = 0, links = 0, undecided = 0;
-  for (const model::Task& t : m.tasks) {
+  for (const model::Task& t : c.model().tasks) {
     if (t.network.size() == 0) continue;
     ++tasks;
     std::vector<NodeId> id;

@@ -18,12 +18,7 @@ void run_plan(Session& s, const Invocation& inv) {
     return;
   }
   const std::string path = named_file ? inv.args[0].text : s.last_aip;
-  pipeline::Options options;
-  options.sema = s.sema_options();
-  options.data_root = s.options.data_root;
-  options.planner = planner::PlannerLimits{};
-  options.planner.timeout = s.options.limits.timeout;
-  pipeline::Compilation c(options, s.sources().files());
+  pipeline::Compilation c(s.compilation_options(), s.sources().files());
   const bool loaded = c.load({path});
   s.report(c.diagnostics().diagnostics());
   if (!loaded) {

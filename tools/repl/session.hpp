@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "aip/model/sema.hpp"
+#include "aip/pipeline/compilation.hpp"
 #include "aip/temporal/assertions.hpp"
 #include "line_editor.hpp"
 #include "report.hpp"
@@ -38,13 +38,15 @@ class Session {
   SessionOptions options;
   std::string last_aip;  ///< the .aip file last loaded or planned from: `plan PROBLEM` plans from it
 
-  /// How `load FILE.aip` and `plan` analyse files: the session's -I, stdlib and limits.
-  [[nodiscard]] model::SemaOptions sema_options() const {
-    model::SemaOptions o;
-    o.include_dirs = options.include_dirs;
-    o.installed_root = options.data_root;
-    o.max_input_bytes = options.max_input_bytes;
-    o.temporal_limits = options.limits;
+  /// How `load FILE.aip` and `plan` compile files: the session's -I, stdlib and limits.
+  [[nodiscard]] pipeline::Options compilation_options() const {
+    pipeline::Options o;
+    o.sema.include_dirs = options.include_dirs;
+    o.sema.max_input_bytes = options.max_input_bytes;
+    o.sema.temporal_limits = options.limits;
+    o.data_root = options.data_root;
+    o.planner = planner::PlannerLimits{};
+    o.planner.timeout = options.limits.timeout;
     return o;
   }
 
