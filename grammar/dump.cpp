@@ -233,7 +233,7 @@ std::string dump_ast(const ast::File& file, const diag::SourceFile& source) {
 std::string dump_ast_json(const ast::File& file, const diag::SourceFile& source) {
   Dumper d(source);
   for (const ast::Decl& decl : file.decls) d.decl(decl);
-  return nlohmann::json{{"file", source.path()}, {"declarations", d.json()}}.dump(2) + "\n";
+  return nlohmann::json{{"format", "aip-ast"}, {"version", 1}, {"file", source.path()}, {"declarations", d.json()}}.dump(2) + "\n";
 }
 
 }  // namespace aip::grammar

@@ -160,7 +160,11 @@ std::string dump_text(const Model& m) {
 }
 
 std::string dump_json(const Model& m) {
+  // A dump of what the analyser understood: values and conditions in the language's own
+  // notation, as written (docs/cli.md); its form is versioned like every JSON document.
   nlohmann::json j;
+  j["format"] = "aip-model";
+  j["version"] = 1;
   j["primitives"] = nlohmann::json::array();
   for (const Primitive& p : m.primitives)
     j["primitives"].push_back({{"name", p.name}, {"params", json_of(p.params)},

@@ -36,10 +36,9 @@ PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits)
   return make_plan(d, world, PlannerOptions{limits, nullptr});
 }
 
-namespace {
-
-// A term as the plan binds it: the constant of its variable's class, or the class's variable.
 Term bound(const Plan& p, Term t) { return t.is_var() && t.id < p.values.size() ? p.values[t.id] : t; }
+
+namespace {
 
 Fluent bound(const Plan& p, Fluent f) {
   for (Term& t : f.args) t = bound(p, t);

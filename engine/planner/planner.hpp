@@ -120,6 +120,8 @@ struct PlanResult {
 [[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerOptions& options);
 [[nodiscard]] PlanResult make_plan(Domain& d, const World& world, const PlannerLimits& limits = {});
 
+/// A term as the plan binds it: the constant of its variable's class, or the class's variable.
+[[nodiscard]] Term bound(const Plan& p, Term t);
 /// A term as bound in the plan: the object or value, or the variable's name.
 [[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Term& t);
 [[nodiscard]] std::string to_string(const Domain& d, const Plan& p, const Literal& l);

@@ -51,6 +51,9 @@ add_test(NAME aipc.json_outputs_validate
          COMMAND ${AIP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py ${PROJECT_SOURCE_DIR}/docs/schema
                  ${CMAKE_CURRENT_SOURCE_DIR}/aipc ${CMAKE_CURRENT_SOURCE_DIR}/matrix)
 set_tests_properties(aipc.json_outputs_validate PROPERTIES LABELS "cli;golden")
+add_test(NAME aipc.verbose_to_stderr
+         COMMAND ${AIP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verbose_stderr.py $<TARGET_FILE:aipc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(aipc.verbose_to_stderr PROPERTIES LABELS cli)
 
 # The simulator page in headless Chromium, for each example with an agent that does it.
 find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)

@@ -33,7 +33,7 @@ def kind_of(args):
     if command == "compile" and value("--target") == "sim" and "output=commands" in words:
         return ("sim-commands", None)
     if command in ("plan", "translate", "agents") and value("--format") == "json":
-        return ("plan", {"plan": "plan", "translate": "translation", "agents": "agents"}[command])
+        return ("plan", {"plan": "plan_document", "translate": "translation_document", "agents": "agents"}[command])
     return None
 
 

@@ -7,8 +7,6 @@
 #include <memory>
 #include <tuple>
 
-#include <nlohmann/json.hpp>
-
 #include <fmt/format.h>
 
 #include "aip/codegen/trace.hpp"
@@ -215,12 +213,14 @@ int plan(Driver& d, const PlanArgs& args) {
     }
     out = std::move(doc->text);
   }
-  if (d.options.verbose) {
-    out += fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
-                       r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders);
-  }
   bool written = d.emit(out);
   d.flush_diagnostics(c);
+  if (d.options.verbose) {  // on standard error: never into the document
+    std::fputs(fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
+                           r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders)
+                   .c_str(),
+               stderr);
+  }
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
 

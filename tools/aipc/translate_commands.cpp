@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include <nlohmann/json.hpp>
+#include "aip/codegen/json/json.hpp"
 
 #include <fmt/format.h>
 
@@ -129,10 +129,10 @@ int translate_command(Driver& d, const TranslateArgs& args) {
     if (args.format == "json") (void)d.emit(translation_document(c, *t, "json"));
     return code;
   }
-  std::string out = args.format == "text" ? translation_text(d, c, *t) : translation_document(c, *t, args.format);
-  if (d.options.verbose) out += stats;
+  const std::string out = args.format == "text" ? translation_text(d, c, *t) : translation_document(c, *t, args.format);
   const bool written = d.emit(out);
   d.flush_diagnostics(c);
+  if (d.options.verbose) std::fputs(stats.c_str(), stderr);  // never into the document
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
 
@@ -149,7 +149,7 @@ int agents_command(Driver& d, const TranslateArgs& args) {
   std::size_t width = 5;
   for (const model::Instance* a : agents) width = std::max(width, a->name.size());
   out += fmt::format("  {:<{}}  {:<8}  {:>5}  {:>6}  {:<10}  {}\n", "agent", width, "verdict", "steps", "stages", "concurrent", "reason");
-  nlohmann::ordered_json table = nlohmann::ordered_json::array();
+  std::vector<codegen::AgentVerdict> table;
   bool any = false;
   for (const model::Instance* a : agents) {
     const translate::AgentPlan& r = c.translate(*planned, *a, o, pipeline::Report::quiet).plan;
@@ -164,16 +164,9 @@ int agents_command(Driver& d, const TranslateArgs& args) {
     out += fmt::format("  {:<{}}  {:<8}  {:>5}  {:>6}  {:<10}  {}\n", a->name, width, verdict, r.accepted ? std::to_string(steps) : "-",
                        r.accepted ? std::to_string(r.stages.size()) : "-",
                        r.accepted ? fmt::format("{} of {}", concurrent, r.stages.size()) : "-", reason);
-    table.push_back({{"agent", a->name}, {"verdict", verdict}, {"steps", steps}, {"stages", r.stages.size()},
-                     {"concurrent_stages", concurrent}, {"arms", r.capacity}, {"reason", reason}});
+    table.push_back({a->name, verdict, steps, r.stages.size(), concurrent, r.capacity, reason});
   }
-  if (args.format == "json") {
-    nlohmann::ordered_json j;
-    j["problem"] = problem.name;
-    j["method"] = std::string(translate::to_string(o.method));
-    j["agents"] = std::move(table);
-    out = j.dump(2) + "\n";
-  }
+  if (args.format == "json") out = codegen::agents_json(problem, translate::to_string(o.method), table);
   const bool written = d.emit(out);
   d.flush_diagnostics(c);
   if (!written) return static_cast<int>(Exit::cannot_create);

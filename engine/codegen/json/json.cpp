@@ -11,6 +11,50 @@ namespace aip::codegen {
 
 namespace {
 
+using Json = nlohmann::ordered_json;
+
+// A value as data: one key naming its kind (a quantity's dimension), holding the value; every
+// quantity in the SI unit the schema names for its dimension.
+Json value_json(const model::Value& v) {
+  switch (v.kind) {
+    case model::Value::Kind::unknown: return {{"unknown", nullptr}};
+    case model::Value::Kind::nil: return {{"nil", nullptr}};
+    case model::Value::Kind::boolean: return {{"boolean", v.boolean}};
+    case model::Value::Kind::quantity:
+      return {{v.quantity.dimension == model::Dimension::none ? "number" : std::string(model::to_string(v.quantity.dimension)),
+               v.quantity.si}};
+    case model::Value::Kind::string: return {{"string", v.text}};
+    case model::Value::Kind::symbol: return {{"symbol", v.text}};
+    case model::Value::Kind::object: return {{"object", v.object ? v.object->name : std::string()}};
+    case model::Value::Kind::position: {
+      Json xyz = Json::array();
+      for (const model::Quantity& q : v.position) xyz.push_back(q.si);
+      return {{"position", std::move(xyz)}};
+    }
+    case model::Value::Kind::set: {
+      Json items = Json::array();
+      for (const model::Value& x : v.items) items.push_back(value_json(x));
+      return {{"set", std::move(items)}};
+    }
+  }
+  return {{"unknown", nullptr}};
+}
+
+// A step's argument as the plan binds it: its value, or the variable the plan leaves free.
+Json term_json(const planner::Domain& d, const planner::Plan& p, planner::Term t) {
+  t = planner::bound(p, t);
+  if (t.is_var()) return {{"variable", planner::to_string(d, p, t)}};
+  return value_json(d.constants.value(t.id));
+}
+
+// Every document opens with what it is and the version of its form (docs/backends.md).
+Json document(std::string_view format) {
+  Json j;
+  j["format"] = format;
+  j["version"] = json_version;
+  return j;
+}
+
 nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem,
                                    const diag::SourceManager& sources) {
   const planner::Plan& p = r.plan;
@@ -26,7 +70,7 @@ nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::Plan
     s["label"] = st.label;
     s["parent"] = st.parent >= 0 ? nlohmann::ordered_json(p.steps[static_cast<std::size_t>(st.parent)].name) : nullptr;
     nlohmann::ordered_json args = nlohmann::ordered_json::array();
-    for (const planner::Term& t : st.args) args.push_back(planner::to_string(d, p, t));
+    for (const planner::Term& t : st.args) args.push_back(term_json(d, p, t));
     s["args"] = std::move(args);
     s["declared"] = position(sources, declaration(st));
     steps.push_back(std::move(s));
@@ -71,11 +115,6 @@ nlohmann::ordered_json plan_object(const planner::Domain& d, const planner::Plan
   return j;
 }
 
-nlohmann::ordered_json arms_from_one(const std::vector<int>& arms) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (int x : arms) a.push_back(x + 1);
-  return a;
-}
 
 nlohmann::ordered_json translation_object(const planner::Domain& d, const model::Problem& problem, const translate::AgentPlan& r,
                                           const diag::SourceManager& sources) {
@@ -89,8 +128,8 @@ nlohmann::ordered_json translation_object(const planner::Domain& d, const model:
   nlohmann::ordered_json bindings = nlohmann::ordered_json::array();
   for (const translate::Binding& b : r.bindings) {
     nlohmann::ordered_json alt = nlohmann::ordered_json::array();
-    for (planner::ConstId c : b.alternatives) alt.push_back(value_text(d, c));
-    bindings.push_back({{"variable", b.name}, {"object", value_text(d, b.value)}, {"chosen", b.free}, {"alternatives", alt}});
+    for (planner::ConstId c : b.alternatives) alt.push_back(value_json(d.constants.value(c)));
+    bindings.push_back({{"variable", b.name}, {"value", value_json(d.constants.value(b.value))}, {"chosen", b.free}, {"alternatives", alt}});
   }
   j["bindings"] = std::move(bindings);
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
@@ -100,8 +139,8 @@ nlohmann::ordered_json translation_object(const planner::Domain& d, const model:
       const planner::PlanStep& ps = p.steps[static_cast<std::size_t>(s)];
       st.push_back({{"step", ps.name},
                     {"call", planner::call_text(d, p, ps)},
-                    {"arm", r.arm[static_cast<std::size_t>(s)] + 1},
-                    {"arms", arms_from_one(r.arms[static_cast<std::size_t>(s)])},
+                    {"arm", r.arm[static_cast<std::size_t>(s)]},
+                    {"arms", r.arms[static_cast<std::size_t>(s)]},
                     {"within", within(p, s)},
                     {"source", position(sources, origin(p, s))}});
     }
@@ -149,7 +188,7 @@ class JsonBackend final : public Backend {
   Output generate(const Input& in, const OptionValues& /*options*/, diag::DiagnosticEngine& /*diags*/) const override {
     if (in.document == Document::plan) return {plan_json(in.domain, in.planned, in.problem, in.sources), {}};
     if (in.document == Document::translation) return {translation_json(in.domain, in.problem, *in.translation, in.sources), {}};
-    nlohmann::ordered_json j;
+    Json j = document("aip-compile");
     j["problem"] = in.problem.name;
     j["agent"] = in.translation->agent->name;
     j["plan"] = plan_object(in.domain, in.planned, in.problem, in.sources);
@@ -162,12 +201,29 @@ class JsonBackend final : public Backend {
 
 std::string plan_json(const planner::Domain& d, const planner::PlanResult& r, const model::Problem& problem,
                       const diag::SourceManager& sources) {
-  return plan_object(d, r, problem, sources).dump(2) + "\n";
+  Json j = document("aip-plan");
+  j.update(plan_object(d, r, problem, sources));
+  return j.dump(2) + "\n";
 }
 
 std::string translation_json(const planner::Domain& d, const model::Problem& problem, const translate::AgentPlan& r,
                              const diag::SourceManager& sources) {
-  return translation_object(d, problem, r, sources).dump(2) + "\n";
+  Json j = document("aip-translation");
+  j.update(translation_object(d, problem, r, sources));
+  return j.dump(2) + "\n";
+}
+
+std::string agents_json(const model::Problem& problem, std::string_view method, const std::vector<AgentVerdict>& verdicts) {
+  Json j = document("aip-agents");
+  j["problem"] = problem.name;
+  j["method"] = method;
+  Json rows = Json::array();
+  for (const AgentVerdict& v : verdicts) {
+    rows.push_back({{"agent", v.agent}, {"verdict", v.verdict}, {"steps", v.steps}, {"stages", v.stages},
+                    {"concurrent_stages", v.concurrent_stages}, {"arms", v.arms}, {"reason", v.reason}});
+  }
+  j["agents"] = std::move(rows);
+  return j.dump(2) + "\n";
 }
 
 void register_json(Registry& r) {
