@@ -41,11 +41,13 @@ add_library(aip
   model/declare.cpp
   model/inheritance.cpp
   model/values.cpp
+  model/quantified.cpp
   model/tasks.cpp
   model/sema.cpp
   model/dump.cpp
   planner/term.cpp
   planner/expansion.cpp
+  planner/quantified.cpp
   planner/world.cpp
   planner/check.cpp
   planner/observer.cpp

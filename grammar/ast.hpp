@@ -79,10 +79,23 @@ struct TypeRef : Located {
   Identifier name;
 };
 
+struct Forall;
+
+/// `lhs op rhs`, or a quantified condition: then `op` is "forall", the operands are empty and
+/// `forall` holds its one quantifier (a vector, for the recursion).
 struct Condition : Located {
   Operand lhs;
-  std::string op;  ///< = != < <= > >=
+  std::string op;  ///< = != < <= > >=, or forall
   Operand rhs;
+  std::vector<Forall> forall;
+};
+
+/// `forall V? : C where RANGE { BODY }`: BODY holds for every object of C for which RANGE holds.
+struct Forall : Located {
+  Variable var;
+  Identifier over;
+  std::vector<Condition> range;
+  std::vector<Condition> body;
 };
 
 /// `subgoals { … }` and the other three.

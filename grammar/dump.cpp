@@ -68,6 +68,13 @@ class Dumper {
   }
 
   void condition(int depth, const ast::Condition& c) {
+    if (!c.forall.empty()) {
+      const ast::Forall& q = c.forall.front();
+      line(depth, c, "forall " + q.var.name + "? : " + q.over.name);
+      block(depth + 1, "where", q, q.range);
+      block(depth + 1, "body", q, q.body);
+      return;
+    }
     line(depth, c, "condition " + to_source(c.lhs) + " " + c.op + " " + to_source(c.rhs));
   }
 

@@ -115,6 +115,11 @@ AIP_RULE(element_type, ast::Identifier, "the type of the elements (sets do not n
 AIP_RULE(type_ref, ast::TypeRef, "a type")
 AIP_RULE(compare_op, std::string, "a comparison operator (=, !=, <, <=, >, >=)")
 AIP_RULE(condition, ast::Condition, "a condition")
+AIP_RULE(comparison, ast::Condition, "a condition")
+AIP_RULE(quantified, ast::Condition, "a condition")
+AIP_RULE(forall_body, ast::Forall, "a variable such as 'P?' after 'forall'")
+AIP_RULE(range_condition, ast::Condition, "a condition")
+AIP_RULE(forall_part, std::vector<ast::Forall>, "a variable such as 'P?' after 'forall'")
 AIP_RULE(block_kind, std::string, "a block kind (subgoals, preconditions, main-effects or side-effects)")
 AIP_RULE(block, ast::Block, "a condition block")
 AIP_RULE(param, ast::Param, "a parameter such as 'O?' or 'O? : type'")
@@ -172,6 +177,7 @@ AIP_WORDS(close_names, "',' or '}'")
 AIP_WORDS(close_relations, "',' or ']' after a relation")
 AIP_WORDS(close_paren_relations, "a relation name (< > = m mi o oi d di s si f fi) or ')'")
 AIP_WORDS(close_conditions, "a condition or '}'")
+AIP_WORDS(open_body, "'where' and conditions, or '{' and the conditions that hold for each")
 AIP_WORDS(close_blocks, "subgoals, preconditions, main-effects, side-effects or '}'")
 AIP_WORDS(close_members, "a member ('name = value', 'name : type', 'on', 'can' or 'emit') or '}'")
 AIP_WORDS(close_lines, "an instruction string or '}'")
@@ -202,6 +208,7 @@ auto const close_names_def = lit('}');
 auto const close_relations_def = lit(']');
 auto const close_paren_relations_def = lit(')');
 auto const close_conditions_def = lit('}');
+auto const open_body_def = lit('{');
 auto const close_blocks_def = lit('}');
 auto const close_members_def = lit('}');
 auto const close_lines_def = lit('}');
@@ -233,7 +240,17 @@ auto const element_type_def = !kw("set") >> tokens::symbol_token;
 auto const type_ref_def = ((kw("set") >> attr(true)) > kw("of") > element_type) | (attr(false) >> symbol);
 auto const compare_op_def = x3::string("!=") | x3::string("<=") | x3::string(">=") | x3::string("=") |
                             x3::string("<") | x3::string(">");
-auto const condition_def = operand > compare_op > operand;
+auto const comparison_def = (operand > compare_op > operand) >> attr(std::vector<ast::Forall>{});
+// A quantified condition keeps the comparison's fields empty; its range stops at the body's '{'
+// (which would otherwise start a set).
+auto const quantified_def =
+    (kw("forall") >> attr(ast::Operand{}) >> attr(std::string("forall")) >> attr(ast::Operand{})) > forall_part;
+auto const forall_part_def = x3::repeat(1)[forall_body];
+auto const range_condition_def = !lit('{') >> condition;
+auto const forall_body_def = variable > ':' > identifier >
+                             ((kw("where") > *(range_condition >> condition_sep)) | attr(std::vector<ast::Condition>{})) >
+                             open_body > conditions > close_conditions;
+auto const condition_def = quantified | comparison;
 auto const block_kind_def =
     kw_text("subgoals") | kw_text("preconditions") | kw_text("main-effects") | kw_text("side-effects");
 auto const block_def = block_kind > '{' > conditions > close_conditions;
@@ -294,9 +311,10 @@ BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, qua
                     members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args, call,
                     subtask, relation_name, base_relation, relation_names, relation_set, link_target, link, task_member,
                     task, state_kind, state_block, perform, agent_names, agent_list, problem_member, problem, decl)
-BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions,
+BOOST_SPIRIT_DEFINE(close_set, close_params, close_names, close_relations, close_paren_relations, close_conditions, open_body,
                     close_blocks, close_members, close_lines, close_task, close_problem, open_call, after_property_name,
                     after_label, keyword_label, keyword_subtask, link_source)
+BOOST_SPIRIT_DEFINE(comparison, quantified, forall_body, forall_part, range_condition)
 
 }  // namespace rules
 

@@ -12,10 +12,10 @@ namespace aip::grammar::tokens {
 
 namespace x3 = boost::spirit::x3;
 
-inline constexpr std::array<std::string_view, 26> keywords = {
+inline constexpr std::array<std::string_view, 27> keywords = {
     "import", "primitive", "characteristic", "object", "agent", "on", "task", "problem", "subgoals",
     "preconditions", "main-effects", "side-effects", "emit", "can", "perform", "goal", "init", "agents",
-    "self", "yes", "no", "nil", "of", "set", "true", "false"};
+    "self", "yes", "no", "nil", "of", "set", "true", "false", "forall"};
 
 inline bool is_keyword(std::string_view s) {
   for (std::string_view k : keywords)

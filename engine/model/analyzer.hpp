@@ -104,6 +104,13 @@ class Analyzer {
   bool refers_within(const Typed& operand, const Type& expected) const;
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);
   void analyse_block(const ast::Block& b, Conditions& into, ScopeContext& ctx);
+  // --- quantified.cpp: quantified conditions ---------------------------------------------------------------
+  std::optional<Forall> analyse_forall(const ast::Forall& a, ScopeContext& ctx, bool precondition);
+  /// Reports each variable of `foralls` (other than their own) that neither the conditions
+  /// `outside`, the parameters nor the subtasks' arguments `args` name.
+  void check_forall_bindings(const std::vector<Forall>& foralls, const std::vector<const std::vector<Condition>*>& outside,
+                             const std::vector<Param>& params, const std::vector<const Path*>& args);
+  void check_forall_bindings(const Conditions& c, const std::vector<Param>& params, const std::vector<const Path*>& args);
   Type property_type(const Type& of, const std::string& attr, SourceRange at, const std::string& shown);
   /// Records what a variable is known to be; false (after reporting) if it was known otherwise.
   bool note_variable(ScopeContext& ctx, const std::string& name, const Type& type, SourceRange at);

@@ -336,6 +336,11 @@ void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {
       bool init = s->kind == "init";
       has_goal = has_goal || !init;
       for (const ast::Condition& c : s->conditions) {
+        if (!c.forall.empty()) {
+          if (init) diags_.report(diag::DiagId::sema_forall_in_effect, range(c));
+          else if (auto q = analyse_forall(c.forall.front(), ctx, false)) p.goal_foralls.push_back(std::move(*q));
+          continue;
+        }
         if (init && c.op != "=") {
           diags_.report(diag::DiagId::sema_init_not_assignment, range(c), c.op);
           continue;
@@ -364,6 +369,7 @@ void Analyzer::analyse_problem(Problem& p, const ast::Problem& a) {
       }
     }
   }
+  check_forall_bindings(p.goal_foralls, {&p.goal}, {}, {});
   if (has_goal && has_perform) diags_.report(diag::DiagId::sema_problem_goal_and_perform, range(a.name), p.name);
   if (!has_goal && !has_perform) diags_.report(diag::DiagId::sema_problem_no_goal, range(a.name), p.name);
 }

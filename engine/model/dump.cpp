@@ -33,6 +33,7 @@ void conditions_text(std::string& out, const Conditions& c, const std::string& i
   block("preconditions", c.preconditions);
   block("main-effects", c.main_effects);
   block("side-effects", c.side_effects);
+  for (const Forall& f : c.foralls) out += indent + (f.precondition ? "precondition " : "subgoal ") + to_string(f) + "\n";
 }
 
 void constraint_text(std::string& out, const Constraint& c, const std::string& indent) {
@@ -56,8 +57,10 @@ nlohmann::json json_of(const Conditions& c) {
     for (const Condition& x : cs) a.push_back(to_string(x));
     return a;
   };
-  return {{"subgoals", list(c.subgoals)},
-          {"preconditions", list(c.preconditions)},
+  nlohmann::json subgoals = list(c.subgoals), preconditions = list(c.preconditions);
+  for (const Forall& f : c.foralls) (f.precondition ? preconditions : subgoals).push_back(to_string(f));
+  return {{"subgoals", subgoals},
+          {"preconditions", preconditions},
           {"main_effects", list(c.main_effects)},
           {"side_effects", list(c.side_effects)}};
 }
@@ -149,6 +152,7 @@ std::string dump_text(const Model& m) {
     out += "problem " + p.name + "\n";
     for (const Condition& c : p.init) out += "  init " + to_string(c) + "\n";
     for (const Condition& c : p.goal) out += "  goal " + to_string(c) + "\n";
+    for (const Forall& f : p.goal_foralls) out += "  goal " + to_string(f) + "\n";
     if (p.perform) out += "  perform " + call_text(*p.perform) + "\n";
     if (!p.agents.empty()) {
       out += "  agents";
@@ -206,6 +210,7 @@ std::string dump_json(const Model& m) {
     nlohmann::json init = nlohmann::json::array(), goal = nlohmann::json::array(), agents = nlohmann::json::array();
     for (const Condition& c : p.init) init.push_back(to_string(c));
     for (const Condition& c : p.goal) goal.push_back(to_string(c));
+    for (const Forall& f : p.goal_foralls) goal.push_back(to_string(f));
     for (const Instance* a : p.agents) agents.push_back(a->name);
     j["problems"].push_back({{"name", p.name}, {"init", init}, {"goal", goal},
                              {"perform", p.perform ? nlohmann::json(call_text(*p.perform)) : nlohmann::json()},

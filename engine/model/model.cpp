@@ -105,6 +105,17 @@ std::string to_string(const Condition& c) {
   return to_string(c.lhs) + " " + std::string(to_string(c.op)) + " " + to_string(c.rhs);
 }
 
+std::string to_string(const Forall& f) {
+  std::string out = "forall " + f.var + "? : " + (f.over ? f.over->name : std::string("?"));
+  if (!f.range.empty()) {
+    out += " where";
+    for (const Condition& c : f.range) out += " " + to_string(c);
+  }
+  out += " {";
+  for (const Condition& c : f.body) out += " " + to_string(c);
+  return out + " }";
+}
+
 const Property* Characteristic::find_property(std::string_view n) const {
   auto it = std::find_if(properties.begin(), properties.end(), [&](const Property* p) { return p->name == n; });
   return it == properties.end() ? nullptr : *it;

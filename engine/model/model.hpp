@@ -90,15 +90,31 @@ struct Condition {
 
 [[nodiscard]] std::string to_string(const Condition& c);
 
+/// `forall V? : C where RANGE { BODY }` (a subgoal, a precondition or a goal): BODY holds for
+/// every object of C in the world for which RANGE holds, both read in the state of the moment.
+/// RANGE and BODY are plain conditions; V? is local to them, and every other variable in them is
+/// bound outside (a parameter, or a variable of the scope's other conditions).
+struct Forall {
+  std::string var;  ///< without '?'
+  const Characteristic* over = nullptr;
+  std::vector<Condition> range;
+  std::vector<Condition> body;
+  bool precondition = false;  ///< written in a preconditions block: never subgoaled
+  SourceRange where;
+};
+
+[[nodiscard]] std::string to_string(const Forall& f);
+
 /// The four kinds of planning constraint of the paper (§4).
 struct Conditions {
   std::vector<Condition> subgoals;
   std::vector<Condition> preconditions;
   std::vector<Condition> main_effects;
   std::vector<Condition> side_effects;
+  std::vector<Forall> foralls;  ///< the quantified subgoals and preconditions
 
   [[nodiscard]] bool empty() const {
-    return subgoals.empty() && preconditions.empty() && main_effects.empty() && side_effects.empty();
+    return subgoals.empty() && preconditions.empty() && main_effects.empty() && side_effects.empty() && foralls.empty();
   }
 };
 
@@ -218,6 +234,7 @@ struct Problem {
   std::string name;
   std::vector<Condition> init;
   std::vector<Condition> goal;
+  std::vector<Forall> goal_foralls;  ///< the quantified conditions of the goal
   std::optional<Subtask> perform;
   std::vector<const Instance*> agents;
   Scope scope;

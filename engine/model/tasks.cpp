@@ -61,8 +61,23 @@ void Analyzer::warn_single_uses(const std::vector<ast::Param>& params, const std
   }
   for (const ast::Block* b : blocks)
     for (const ast::Condition& c : b->conditions) {
-      count(c.lhs, uses, false);
-      count(c.rhs, uses, false);
+      if (c.forall.empty()) {
+        count(c.lhs, uses, false);
+        count(c.rhs, uses, false);
+        continue;
+      }
+      // A quantified condition's variable is its own (not the scope's); the others are counted.
+      const ast::Forall& q = c.forall.front();
+      for (const auto* cs : {&q.range, &q.body})
+        for (const ast::Condition& x : *cs) {
+          for (const ast::Operand* o : {&x.lhs, &x.rhs}) {
+            const auto* v = boost::get<ast::Variable>(o);
+            const auto* p = boost::get<ast::Path>(o);
+            const auto* root = p ? boost::get<ast::Variable>(&p->root) : nullptr;
+            if ((v && v->name == q.var.name) || (root && root->name == q.var.name)) continue;
+            count(*o, uses, false);
+          }
+        }
     }
   for (const WrittenCall& c : calls)
     for (const ast::Arg& arg : c.call->args) {
@@ -226,6 +241,10 @@ void Analyzer::analyse_task(Task& t, const ast::Task& a) {
     }
   }
   analyse_links(t, links, range(a.name));
+  std::vector<const Path*> args;
+  for (const Subtask& s : t.subtasks)
+    for (const Path& p : s.args) args.push_back(&p);
+  check_forall_bindings(t.conditions, t.params, args);
   warn_single_uses(a.params, blocks, calls, "task '" + t.name + "'");
 }
 

@@ -500,8 +500,19 @@ void Analyzer::analyse_block(const ast::Block& b, Conditions& into, ScopeContext
                                  : b.kind == "preconditions" ? into.preconditions
                                  : b.kind == "main-effects"  ? into.main_effects
                                                              : into.side_effects;
-  for (const ast::Condition& c : b.conditions)
-    if (auto cond = analyse_condition(c, ctx, effect)) list.push_back(std::move(*cond));
+  for (const ast::Condition& c : b.conditions) {
+    if (c.forall.empty()) {
+      if (auto cond = analyse_condition(c, ctx, effect)) list.push_back(std::move(*cond));
+    } else if (effect) {
+      diags_.report(diag::DiagId::sema_forall_in_effect, range(c));
+    } else if (auto q = analyse_forall(c.forall.front(), ctx, b.kind == "preconditions")) {
+      into.foralls.push_back(std::move(*q));
+    }
+  }
+}
+
+void Analyzer::check_forall_bindings(const Conditions& c, const std::vector<Param>& params, const std::vector<const Path*>& args) {
+  check_forall_bindings(c.foralls, {&c.subgoals, &c.preconditions, &c.main_effects, &c.side_effects}, params, args);
 }
 
 Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::Constraint& a) {
@@ -552,6 +563,9 @@ Constraint Analyzer::analyse_constraint(const Characteristic& owner, const ast::
     blocks.push_back(&b);
     analyse_block(b, out.conditions, ctx);
   }
+  std::vector<Param> params;  // a constraint's parameters bind its variables, `self` included
+  for (const std::string& v : out.params) params.push_back({v, {}, {}});
+  check_forall_bindings(out.conditions, params, {});
   warn_single_uses(a.params, blocks, {}, "the constraint of '" + owner.name + "' on '" + p->name + "'");
   return out;
 }

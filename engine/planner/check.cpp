@@ -4,6 +4,7 @@
 #include <array>
 #include <numeric>
 #include <random>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -40,7 +41,20 @@ const std::array<std::array<int, 4>, temporal::base_count>& placements() {
 class Executor {
  public:
   Executor(const Domain& d, const State& initial, const GroundPlan& plan, const std::vector<GroundCondition>& goals)
-      : d_(d), initial_(initial), plan_(plan), goals_(goals) {}
+      : d_(d), initial_(initial), plan_(plan), goals_(goals) {
+    // The world's objects are those the initial state describes; the attributes, those it or
+    // an effect names (a read of any other attribute has no value).
+    std::set<ConstId> objects;
+    for (const auto& [f, v] : initial.values()) {
+      if (f.args.size() == 1 && !f.args[0].is_var()) objects.insert(f.args[0].id);
+      attrs_.emplace(d.symbols.name(f.attr), f.attr);
+    }
+    for (const GroundStep& s : plan.steps)
+      for (const auto& [f, v] : s.effects) attrs_.emplace(d.symbols.name(f.attr), f.attr);
+    for (ConstId c : objects) {
+      if (d.constants.value(c).kind == model::Value::Kind::object) objects_.push_back(c);
+    }
+  }
 
   // The endpoint classes of a scenario (points of one class coincide) and their order edges.
   void build(const temporal::Network& scenario) {
@@ -104,6 +118,9 @@ class Executor {
     for (const GroundCondition& g : goals_) {
       if (!holds(g, state)) return fmt::format("the goal {} does not hold at the end", g.text);
     }
+    for (const GroundForall& g : plan_.goal_quantified) {
+      if (std::string f = forall_fails(g, state); !f.empty()) return fmt::format("the goal {} does not hold at the end: {}", g.text, f);
+    }
     return {};
   }
 
@@ -136,6 +153,10 @@ class Executor {
         for (const GroundCondition& c : s.conditions) {
           if (!holds(c, state)) return fmt::format("{}: {} stops holding while it runs", s.name, c.text);
         }
+        for (const GroundForall& q : s.quantified) {
+          if (std::string f = forall_fails(q, state); !f.empty())
+            return fmt::format("{}: {} stops holding while it runs: {}", s.name, q.text, f);
+        }
       }
     }
     for (std::uint32_t p : points) {
@@ -149,8 +170,73 @@ class Executor {
                              have ? model::to_string(d_.constants.value(*have)) : "unknown");
         }
       }
+      for (const GroundForall& q : s.quantified) {
+        if (std::string f = forall_fails(q, state); !f.empty()) return fmt::format("{}: {} does not hold as it starts: {}", s.name, q.text, f);
+      }
     }
     return {};
+  }
+
+  // The object for which a quantified condition fails in `state` ("for X, …"), or empty if it
+  // holds for every object of its characteristic that the initial state describes.
+  std::string forall_fails(const GroundForall& q, const State& state) const {
+    if (!q.forall || !q.forall->over) return "it is not known what it ranges over";
+    for (ConstId member : objects_) {
+      if (!has_characteristic(d_, member, q.forall->over)) continue;
+      auto all = [&](const std::vector<model::Condition>& cs) {
+        return std::all_of(cs.begin(), cs.end(), [&](const model::Condition& c) { return evaluate(c, q, member, state); });
+      };
+      if (!all(q.forall->range)) continue;
+      for (const model::Condition& c : q.forall->body) {
+        if (!evaluate(c, q, member, state))
+          return fmt::format("for {}, {} is false", model::to_string(d_.constants.value(member)), model::to_string(c));
+      }
+    }
+    return {};
+  }
+
+  // A condition of a quantified condition, its variable bound to `member`: false where a value
+  // it reads is unknown (a path through nil included).
+  bool evaluate(const model::Condition& c, const GroundForall& q, ConstId member, const State& state) const {
+    std::optional<ConstId> lhs = value(c.lhs, q, member, state), rhs = value(c.rhs, q, member, state);
+    return lhs && rhs && satisfies(d_.constants, *lhs, c.op, *rhs);
+  }
+
+  std::optional<ConstId> value(const model::Path& p, const GroundForall& q, ConstId member, const State& state) const {
+    std::optional<ConstId> at;
+    switch (p.root.kind) {
+      case model::Term::Kind::self: at = q.self; break;
+      case model::Term::Kind::variable: {
+        if (p.root.variable == q.forall->var) {
+          at = member;
+        } else if (auto it = q.names.find(p.root.variable); it != q.names.end()) {
+          at = it->second;
+        }
+        break;
+      }
+      case model::Term::Kind::object: at = constant_of(p.root.object); break;
+      case model::Term::Kind::value: at = constant_of(p.root.value); break;
+    }
+    for (const std::string& attr : p.attrs) {
+      if (!at) return std::nullopt;
+      auto sym = attrs_.find(attr);
+      if (sym == attrs_.end()) return std::nullopt;  // an attribute nothing has
+      at = state.get(Fluent{sym->second, {Term::constant(*at)}});
+    }
+    return at;
+  }
+
+  std::optional<ConstId> constant_of(const model::Instance* inst) const {
+    for (ConstId c : objects_) {
+      if (d_.constants.value(c).object == inst) return c;
+    }
+    return std::nullopt;
+  }
+  std::optional<ConstId> constant_of(const model::Value& v) const {
+    for (ConstId c = 0; c < d_.constants.size(); ++c) {
+      if (d_.constants.value(c) == v) return c;
+    }
+    return std::nullopt;
   }
 
   bool holds(const GroundCondition& c, const State& state) const {
@@ -175,6 +261,8 @@ class Executor {
   std::vector<std::vector<std::uint32_t>> successors_;
   std::vector<std::uint32_t> indegree_;
   std::vector<std::uint32_t> running_;  ///< steps that have started, keep conditions and have not ended
+  std::vector<ConstId> objects_;        ///< the world's objects, in the order interned
+  std::map<std::string, Symbol> attrs_;
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,16 +26,27 @@ struct GroundCondition {
   std::string text;  ///< as printed in failures
 };
 
+/// A quantified condition with the scope's variables bound: the checker reads its range and body
+/// itself, in the state, for every object of the world that has its characteristic.
+struct GroundForall {
+  const model::Forall* forall = nullptr;
+  std::map<std::string, ConstId> names;  ///< the scope's variables
+  std::optional<ConstId> self;
+  std::string text;  ///< as printed in failures
+};
+
 struct GroundStep {
   std::string name;
   std::vector<GroundCondition> conditions;          ///< must hold as the step starts
   std::vector<std::pair<Fluent, ConstId>> effects;  ///< hold from its end on
   bool maintained = false;                          ///< conditions hold while it runs, too (primitives)
+  std::vector<GroundForall> quantified = {};        ///< quantified conditions, held as `conditions` are
 };
 
 struct GroundPlan {
   std::vector<GroundStep> steps;
   temporal::Network network;  ///< node i is step i
+  std::vector<GroundForall> goal_quantified;  ///< must hold at the end
 };
 
 struct CheckOptions {

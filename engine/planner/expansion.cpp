@@ -77,15 +77,17 @@ class Expander {
  public:
   Expander(Domain& d, Expansion& out, const ExpansionLimits& limits) : d_(d), out_(out), limits_(limits) {}
 
-  std::vector<Literal> compile(Names& names, const std::vector<model::Condition>& cs) {
+  std::vector<Literal> compile(Names& names, const std::vector<model::Condition>& cs, const Term& self) {
     std::vector<Literal> out;
-    for (const model::Condition& c : cs) {
-      for (const std::string& v : variables_of(c)) {
-        if (!names.count(v)) names[v] = Term::var(out_.vars.fresh(v));
-      }
-      condition(c, names, Term{}, out);
-    }
+    for (const model::Condition& c : cs) compile(names, c, self, out);
     return out;
+  }
+
+  void compile(Names& names, const model::Condition& c, const Term& self, std::vector<Literal>& out) {
+    for (const std::string& v : variables_of(c)) {
+      if (!names.count(v)) names[v] = Term::var(out_.vars.fresh(v));
+    }
+    condition(c, names, self, out);
   }
 
   void run_primitive(const model::Primitive& p, const std::vector<std::optional<ConstId>>& bound) {
@@ -181,6 +183,7 @@ class Expander {
     ExpansionNode& node = out_.nodes[static_cast<std::size_t>(id)];
     node.subgoals = std::move(subgoals);
     node.preconditions = std::move(preconditions);
+    for (const model::Forall& f : t.conditions.foralls) node.quantified.push_back(compile_forall(d_, out_.vars, names, std::nullopt, f));
     infer(node);
     // The reads of a call's arguments happen as the subtask starts: they are its preconditions,
     // attached when the child's node is made.
@@ -229,6 +232,10 @@ class Expander {
         for (Literal& l : subgoals) add_unique(again.subgoals, std::move(l));
         for (Literal& l : preconditions) add_unique(again.preconditions, std::move(l));
         for (Effect& e : effects) again.effects.push_back(std::move(e));
+        for (const model::Forall& f : k.conditions.foralls) {
+          Quantified q = compile_forall(d_, out_.vars, names, patient, f);
+          out_.nodes[static_cast<std::size_t>(id)].quantified.push_back(std::move(q));
+        }
       }
     }
   }
@@ -425,6 +432,16 @@ class Expander {
         for (Term& t : e.fluent.args) fix(t);
         fix(e.value);
       }
+      for (Quantified& q : n.quantified) {
+        for (auto& [name, t] : q.outer) fix(t);
+        if (q.self) fix(*q.self);
+        for (QuantifiedMember& m : q.members)
+          for (std::vector<Literal>& c : m.cases)
+            for (Literal& l : c) {
+              for (Term& t : l.fluent.args) fix(t);
+              fix(l.value);
+            }
+      }
     }
     // A read value is named by the path it reads, now in the surviving names (reads of a chain
     // come in order, so a prefix is renamed before what it leads to). Its first read names it:
@@ -529,11 +546,22 @@ class Expander {
 }  // namespace
 
 std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
-                                        const std::vector<model::Condition>& conditions) {
+                                        const std::vector<model::Condition>& conditions, const Term& self) {
   Expansion scratch;
   scratch.vars = std::move(vars);
   ExpansionLimits limits;
-  std::vector<Literal> out = Expander(d, scratch, limits).compile(names, conditions);
+  std::vector<Literal> out = Expander(d, scratch, limits).compile(names, conditions, self);
+  vars = std::move(scratch.vars);
+  return out;
+}
+
+std::vector<Literal> compile_condition(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
+                                       const model::Condition& condition, const Term& self) {
+  Expansion scratch;
+  scratch.vars = std::move(vars);
+  ExpansionLimits limits;
+  std::vector<Literal> out;
+  Expander(d, scratch, limits).compile(names, condition, self, out);
   vars = std::move(scratch.vars);
   return out;
 }

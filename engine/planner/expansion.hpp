@@ -51,6 +51,24 @@ struct VarSpace {
   }
 };
 
+/// One object a quantified condition ranges over, and the ways the condition can hold for it:
+/// `cases[0]` is its body; each later case is one way its range fails (a condition of the range
+/// false, or a path of it through nil). Each case is a conjunction of literals.
+struct QuantifiedMember {
+  const model::Instance* object = nullptr;
+  std::vector<std::vector<Literal>> cases;
+};
+
+/// A quantified condition (`forall`) of a node, compiled for every object of its characteristic
+/// the model declares (the plan keeps those of its world). `outer` and `self` are the terms the
+/// scope gives it, which the independent checker reads it with.
+struct Quantified {
+  const model::Forall* origin = nullptr;
+  std::vector<std::pair<std::string, Term>> outer;
+  std::optional<Term> self;
+  std::vector<QuantifiedMember> members;
+};
+
 /// One node of an expansion: the task itself (node 0), a higher-level subtask or a primitive.
 struct ExpansionNode {
   std::string label;  ///< dotted path of subtask labels from the root; the root's is empty
@@ -62,6 +80,7 @@ struct ExpansionNode {
   std::vector<Literal> subgoals;       ///< may be achieved by inserting steps
   std::vector<Literal> preconditions;  ///< must hold already: never subgoaled
   std::vector<Effect> effects;         ///< leaves only
+  std::vector<Quantified> quantified;  ///< quantified subgoals and preconditions
   std::vector<int> children;
   std::vector<const model::Constraint*> constraints;  ///< leaves: the functional constraints applied
 };
@@ -94,7 +113,17 @@ struct ExpansionLimits {
 /// Compiles the conditions of one scope; `names` maps its variables to terms, and a variable not
 /// in it becomes a fresh variable of `vars` (and is added).
 [[nodiscard]] std::vector<Literal> compile_conditions(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
-                                                      const std::vector<model::Condition>& conditions);
+                                                      const std::vector<model::Condition>& conditions,
+                                                      const Term& self = {});
+
+/// The same for one condition, which must outlive the literals (they point at it).
+[[nodiscard]] std::vector<Literal> compile_condition(Domain& d, VarSpace& vars, std::map<std::string, Term>& names,
+                                                     const model::Condition& condition, const Term& self = {});
+
+/// Compiles `f` in a scope whose variables `names` gives (and `self`, in a constraint): its body
+/// and the negations of its range for every object of its characteristic (quantified.cpp).
+[[nodiscard]] Quantified compile_forall(Domain& d, VarSpace& vars, const std::map<std::string, Term>& names,
+                                        std::optional<Term> self, const model::Forall& f);
 
 /// The task's constraints as seen from outside (paper §2.2, task abstraction): the conditions
 /// of its nodes not established inside the group, and the effects that reach past it.

@@ -82,6 +82,20 @@ GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* 
     c.text = to_string(d, p, l);
     return c;
   };
+  auto quantified = [&](const Quantified& q) {
+    GroundForall f;
+    f.forall = q.origin;
+    for (const auto& [name, t] : q.outer) {
+      const Term b = bound(p, t);
+      if (!b.is_var()) f.names[name] = b.id;
+    }
+    if (q.self) {
+      const Term b = bound(p, *q.self);
+      if (!b.is_var()) f.self = b.id;
+    }
+    f.text = q.origin ? model::to_string(*q.origin) : std::string("forall");
+    return f;
+  };
   GroundPlan g;
   g.network = p.network;
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
@@ -92,6 +106,7 @@ GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* 
     if (i != 1) {  // the goal's conditions are checked at the end, after every effect
       for (const Literal& l : s.subgoals) gs.conditions.push_back(condition(l));
       for (const Literal& l : s.preconditions) gs.conditions.push_back(condition(l));
+      for (const Quantified& q : s.quantified) gs.quantified.push_back(quantified(q));
     }
     for (const Effect& x : s.effects) gs.effects.emplace_back(bound(p, x.fluent), bound(p, x.value).id);
     g.steps.push_back(std::move(gs));
@@ -99,6 +114,7 @@ GroundPlan ground(const Domain& d, const Plan& p, std::vector<GroundCondition>* 
   if (goals) {
     for (const Literal& l : p.steps.at(1).subgoals) goals->push_back(condition(l));
   }
+  for (const Quantified& q : p.steps.at(1).quantified) g.goal_quantified.push_back(quantified(q));
   return g;
 }
 

@@ -42,6 +42,7 @@ struct PlanStep {
   std::vector<Term> args;
   std::vector<Literal> subgoals, preconditions;
   std::vector<Effect> effects;
+  std::vector<Quantified> quantified;  ///< quantified subgoals and preconditions (the goal's, for step 1)
   int reason = -1;  ///< for an inserted top step: the link it was inserted to give
 };
 

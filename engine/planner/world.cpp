@@ -60,6 +60,7 @@ World make_world(Domain& d, const model::Problem& problem, std::vector<std::stri
   }
   std::map<std::string, Term> names;
   w.goals = compile_conditions(d, w.vars, names, problem.goal);
+  for (const model::Forall& f : problem.goal_foralls) w.goal_quantified.push_back(compile_forall(d, w.vars, names, std::nullopt, f));
   if (problem.perform) w.perform = &*problem.perform;
   return w;
 }

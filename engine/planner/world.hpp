@@ -38,6 +38,7 @@ struct World {
   State initial;
   VarSpace vars;               ///< the goal's variables
   std::vector<Literal> goals;  ///< the goal's conditions (reads of chains first)
+  std::vector<Quantified> goal_quantified;  ///< the goal's quantified conditions
   const model::Subtask* perform = nullptr;
 };
 

@@ -38,6 +38,12 @@ class SourcePrinter {
   static std::string conditions(const std::vector<ast::Condition>& cs) {
     // Separated by commas: `x = 3, kg = 4` would otherwise read as `x = 3 kg` followed by `= 4`.
     return "{ " + join(cs, ", ", [](const ast::Condition& c) {
+             if (!c.forall.empty()) {  // forall V? : C [where RANGE] { BODY }
+               const ast::Forall& q = c.forall.front();
+               std::string range = q.range.empty() ? "" : " where " + conditions(q.range).substr(2);
+               if (!range.empty()) range.resize(range.size() - 2);  // the range without its braces
+               return "forall " + q.var.name + "? : " + q.over.name + range + " " + conditions(q.body);
+             }
              return to_source(c.lhs) + " " + c.op + " " + to_source(c.rhs);
            }) + " }";
   }

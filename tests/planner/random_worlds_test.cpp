@@ -38,11 +38,17 @@ struct Action {
   std::vector<Fact> subgoals, preconditions, main_effects, side_effects;
 };
 
+/// `forall X? : thing where X?.range = … { X?.body = … }`: a quantified goal (object unused).
+struct QuantifiedGoal {
+  Fact range, body;
+};
+
 struct Description {
   int objects = 0, primitives = 0;
   std::vector<bool> initial;  // [object * attributes + attr]
   std::vector<Action> actions;
   std::vector<Fact> goal;
+  std::vector<QuantifiedGoal> goal_quantified;
 };
 
 int bit(const Fact& f) { return f.object * attributes + f.attr; }
@@ -55,8 +61,9 @@ std::string fact_text(const Fact& f, int self) {
          (f.value ? "yes" : "no");
 }
 
-// `simple`: subgoals and main effects only.
-Description generate(std::mt19937& rng, bool simple) {
+// `simple`: subgoals and main effects only. `quantified`: a quantified goal as well, whose range
+// and body change as the plan runs.
+Description generate(std::mt19937& rng, bool simple, bool quantified = false) {
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
   auto chance = [&](int percent) { return pick(100) < percent; };
   Description d;
@@ -89,6 +96,11 @@ Description generate(std::mt19937& rng, bool simple) {
   }
   const int goals = 1 + pick(3);
   for (int i = 0; i < goals; ++i) add_unique(d.goal, Fact{pick(d.objects), pick(attributes), chance(50)});
+  if (quantified) {
+    const int range = pick(attributes);
+    d.goal_quantified.push_back({Fact{0, range, chance(50)}, Fact{0, (range + 1 + pick(attributes - 1)) % attributes, chance(50)}});
+    if (chance(50)) d.goal.pop_back();  // often the quantified goal alone, or nearly
+  }
   return d;
 }
 
@@ -122,11 +134,27 @@ std::string to_aip(const Description& d) {
   }
   out << "problem reach {\n  goal {";
   for (const Fact& f : d.goal) out << " " << object_name(f.object) << "." << attr_names[f.attr] << " = " << (f.value ? "yes" : "no");
+  for (const QuantifiedGoal& q : d.goal_quantified) {
+    out << " forall X? : thing where X?." << attr_names[q.range.attr] << " = " << (q.range.value ? "yes" : "no") << " { X?."
+        << attr_names[q.body.attr] << " = " << (q.body.value ? "yes" : "no") << " }";
+  }
   out << " }\n}\n";
   return out.str();
 }
 
 bool holds(unsigned state, const Fact& f) { return (((state >> bit(f)) & 1U) != 0) == f.value; }
+
+bool goal_holds(const Description& d, unsigned state) {
+  if (!std::all_of(d.goal.begin(), d.goal.end(), [&](const Fact& f) { return holds(state, f); })) return false;
+  for (const QuantifiedGoal& q : d.goal_quantified) {
+    for (int o = 0; o < d.objects; ++o) {
+      Fact range = q.range, body = q.body;
+      range.object = body.object = o;
+      if (holds(state, range) && !holds(state, body)) return false;
+    }
+  }
+  return true;
+}
 
 bool applicable(unsigned state, const Action& a) {
   auto ok = [&](const std::vector<Fact>& fs) { return std::all_of(fs.begin(), fs.end(), [&](const Fact& f) { return holds(state, f); }); };
@@ -149,7 +177,7 @@ int forward_search(const Description& d) {
   while (!queue.empty()) {
     const unsigned s = queue.front();
     queue.pop_front();
-    if (std::all_of(d.goal.begin(), d.goal.end(), [&](const Fact& f) { return holds(s, f); })) return depth[s];
+    if (goal_holds(d, s)) return depth[s];
     std::vector<const Action*> ready;
     for (const Action& a : d.actions) {
       if (applicable(s, a)) ready.push_back(&a);
@@ -208,11 +236,11 @@ Outcome plan(const Description& d) {
   return out;
 }
 
-void run_worlds(bool simple, std::uint32_t seed, int count) {
+void run_worlds(bool simple, std::uint32_t seed, int count, bool quantified = false) {
   std::mt19937 rng(seed);
   int reachable = 0, found = 0, none = 0, limits = 0;
   for (int i = 0; i < count; ++i) {
-    const Description d = generate(rng, simple);
+    const Description d = generate(rng, simple, quantified);
     const int shortest = forward_search(d);
     const Outcome o = plan(d);
     SCOPED_TRACE("world " + std::to_string(i) + ":\n" + o.text);
@@ -221,8 +249,10 @@ void run_worlds(bool simple, std::uint32_t seed, int count) {
     reachable += shortest >= 0 ? 1 : 0;
     if (status == PlanResult::Status::limit) {
       // Where a precondition can be given only by a step inserted for another reason, the
-      // search may not prove that none will be: a limit, allowed there and rare.
-      ASSERT_FALSE(simple) << o.result.limit;
+      // search may not prove that none will be: a limit, allowed there and rare. So where the
+      // cases of a quantified goal's members fail only in combination (docs/planner.md).
+      ASSERT_TRUE(!simple || quantified) << o.result.limit;
+      EXPECT_EQ(shortest, -1) << "the forward search reaches the goal in " << shortest << " steps";
       ++limits;
       continue;
     }
@@ -255,6 +285,10 @@ int world_count() {
 TEST(RandomWorlds, SubgoalsAndMainEffectsOnlyPlannerAgreesWithForwardSearch) { run_worlds(true, 2026, world_count()); }
 
 TEST(RandomWorlds, PreconditionsAndSideEffectsEveryPlanFoundChecks) { run_worlds(false, 1990, world_count()); }
+
+// A quantified goal over every object: the planner finds a plan exactly when the forward search
+// reaches a state where it holds, and the checker reads it on its own.
+TEST(RandomWorlds, QuantifiedGoalsPlannerAgreesWithForwardSearch) { run_worlds(true, 14, world_count(), true); }
 
 }  // namespace
 }  // namespace aip::planner

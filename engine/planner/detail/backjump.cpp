@@ -7,7 +7,7 @@ std::optional<Conflicts> explain_dead_end(const std::vector<Frame>& stack, const
                                           std::size_t i) {
   const Open& o = plan.open()[i];
   const Bindings& b = plan.bindings();
-  if (o.lit.binding || library.may_be_written(o.lit, b)) return std::nullopt;
+  if (!o.cases.empty() || o.lit.binding || library.may_be_written(o.lit, b)) return std::nullopt;
   Conflicts c;
   if (auto f = owner(stack, [](const PartialPlan::Mark& m) { return m.open; }, i)) c.add(*f);
   std::set<VarId> chain;

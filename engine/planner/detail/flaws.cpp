@@ -17,6 +17,7 @@ std::string_view to_string(Choice::Kind k) {
     case Choice::Kind::white_knight: return "white knight";
     case Choice::Kind::bind: return "bind";
     case Choice::Kind::ends_first: return "end first";
+    case Choice::Kind::disjunct: return "case";
     case Choice::Kind::insertions: return "insertions";
   }
   return "?";
@@ -53,8 +54,11 @@ Flaw Flaws::select() {
   for (std::size_t i = plan_.open().size(); i-- > 0;) {
     const Open& o = plan_.open()[i];
     if (o.done) continue;
-    if (o.lit.binding) return {Flaw::Kind::open, i};
-    const std::size_t n = count_alternatives(o, best_count);
+    if (o.lit.binding && o.cases.empty()) return {Flaw::Kind::open, i};
+    // A quantified condition's member is decided once the plain conditions are (which of its
+    // cases is cheapest depends on the steps they bring), unless at most one of its cases can
+    // hold with the step's other conditions: then it is forced, or a dead end, now.
+    const std::size_t n = o.cases.empty() ? count_alternatives(o, best_count) : open_cases(o);
     if (n < best_count) {
       best = i, best_count = n;
       if (n == 0) break;
@@ -74,6 +78,12 @@ Flaw Flaws::select() {
   }
   if (best) return {Flaw::Kind::open, *best};
   return {};
+}
+
+std::size_t Flaws::open_cases(const Open& o) const {
+  std::size_t possible = 0;
+  for (const std::vector<Literal>& c : o.cases) possible += contradicts(o.step, c) ? 0 : 1;
+  return possible <= 1 ? possible : deferred - 1;
 }
 
 std::vector<Choice> Flaws::alternatives(const Flaw& f) {

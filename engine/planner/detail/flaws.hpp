@@ -15,6 +15,7 @@ namespace aip::planner::detail {
 struct Choice {
   enum class Kind : std::uint8_t {
     reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind, ends_first,
+    disjunct,   ///< a case of a quantified condition's member: `first` is its index
     insertions  ///< stands for the insertions, listed when it is reached
   };
   Kind kind = Kind::reuse;
@@ -66,6 +67,12 @@ class Flaws {
   // Open conditions (open_conditions.cpp).
   std::size_t count_alternatives(const Open& o, std::size_t cap);
   std::vector<Choice> alternatives_open(std::size_t i);
+  std::vector<Choice> alternatives_cases(const Open& o);
+  [[nodiscard]] std::size_t cost(const Open& o, const Literal& l) const;
+  [[nodiscard]] bool contradicts(int step, const std::vector<Literal>& chosen) const;
+  /// How soon a quantified condition's member is decided: the count of its cases that do not
+  /// contradict the step if at most one does, else just before the deferred conditions.
+  [[nodiscard]] std::size_t open_cases(const Open& o) const;
   bool apply_open(std::size_t i, const Choice& c);
   [[nodiscard]] bool step_gives(std::size_t s, const Effect& x, const Open& o) const;
   [[nodiscard]] bool fact_gives(const Fluent& f, ConstId v, const Literal& l) const;

@@ -49,8 +49,77 @@ std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
   return deferred;
 }
 
+// How far a case's literal is from holding: 0 if a step in the plan may give it, or the initial
+// state and no step undoes it there (or it only binds); 1 if an action may be inserted for it;
+// 100 if nothing can.
+std::size_t Flaws::cost(const Open& o, const Literal& l) const {
+  if (l.binding) return 0;
+  Open one{o.step, l, o.precondition, {}, false, {}, nullptr, nullptr};
+  for (std::size_t s = plan_.steps().size(); s-- > 2;) {
+    for (const Effect& x : plan_.steps()[s].effects) {
+      if (step_gives(s, x, one)) return 0;
+    }
+  }
+  // An initial fact that a step of the plan may undo would have to be given again.
+  const Bindings& b = plan_.bindings();
+  bool undone = false;
+  for (std::size_t s = 2; s < plan_.steps().size() && !undone; ++s) {
+    for (const Effect& x : plan_.steps()[s].effects) {
+      if (b.possibly_same(x.fluent, l.fluent) && !b.possibly_satisfies(x.value, l.op, l.value)) undone = true;
+    }
+  }
+  if (const Library::Facts* facts = lib_.facts(l.fluent.attr); facts && !undone) {
+    for (const auto& [f, v] : *facts) {
+      if (fact_gives(f, v, l)) return 0;
+    }
+  }
+  return !o.precondition && lib_.may_be_written(l, plan_.bindings()) ? 1 : 100;
+}
+
+// True if a literal of `chosen` cannot hold together with a condition the step already has: the
+// same fluent asked for two different constants, or for one and not it (a bolt both fastened and
+// loose as the switch turns).
+bool Flaws::contradicts(int step, const std::vector<Literal>& chosen) const {
+  const Bindings& b = plan_.bindings();
+  for (const Literal& l : chosen) {
+    if (l.binding) continue;
+    for (const Open& other : plan_.open()) {
+      if (other.step != step || !other.cases.empty() || other.lit.binding) continue;
+      const Literal& m = other.lit;
+      if (!b.necessarily_same(l.fluent, m.fluent)) continue;
+      const Term x = b.resolve(l.value), y = b.resolve(m.value);
+      if (x.is_var() || y.is_var()) continue;
+      const bool same = x == y;
+      if ((l.op == Op::eq && m.op == Op::eq && !same) || (same && ((l.op == Op::eq && m.op == Op::ne) || (l.op == Op::ne && m.op == Op::eq))))
+        return true;
+    }
+  }
+  return false;
+}
+
+// The cases of a quantified condition's member, the nearest to holding first (the body before
+// a failing range among equals).
+std::vector<Choice> Flaws::alternatives_cases(const Open& o) {
+  std::vector<std::pair<std::size_t, int>> ranked;
+  for (std::size_t c = 0; c < o.cases.size(); ++c) {
+    std::size_t total = 0;
+    for (const Literal& l : o.cases[c]) total += cost(o, l);
+    ranked.emplace_back(total, static_cast<int>(c));
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Choice> out;
+  for (const auto& [total, c] : ranked) {
+    Choice ch;
+    ch.kind = Choice::Kind::disjunct;
+    ch.first = c;
+    out.push_back(ch);
+  }
+  return out;
+}
+
 std::vector<Choice> Flaws::alternatives_open(std::size_t i) {
   const Open& o = plan_.open()[i];
+  if (!o.cases.empty()) return alternatives_cases(o);
   std::vector<Choice> out;
   const Literal& l = o.lit;
   if (l.binding) {
@@ -175,6 +244,12 @@ bool Flaws::apply_open(std::size_t i, const Choice& c) {
     return true;
   };
   switch (c.kind) {
+    case Choice::Kind::disjunct: {
+      const std::vector<Literal>& chosen = o.cases[static_cast<std::size_t>(c.first)];
+      if (contradicts(o.step, chosen)) return false;
+      for (const Literal& l : chosen) plan_.add_open(o.step, l, o.precondition);
+      return true;
+    }
     case Choice::Kind::bind: return b.unify(c.a, c.b);
     case Choice::Kind::separate: return b.keep_apart(c.a, c.b);
     case Choice::Kind::reuse: return establish(c.producer, c.effect);

@@ -35,9 +35,14 @@ void PartialPlan::start(const World& w) {
   net_.add_node("init");
   net_.add_node("goal");
   net_.set(init_step, goal_step, ends_before_start);
+  objects_ = w.objects;
   for (const Literal& g : w.goals) {
     steps_[goal_step].subgoals.push_back(g);
     add_open(goal_step, g, false);
+  }
+  for (const Quantified& q : w.goal_quantified) {
+    steps_[goal_step].quantified.push_back(q);
+    add_quantified(goal_step, q);
   }
 }
 
@@ -78,6 +83,14 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
       x.fluent = tr_fluent(x.fluent), x.value = tr(x.value);
       s.effects.push_back(x);
     }
+    for (Quantified q : n.quantified) {
+      for (auto& [name, t] : q.outer) t = tr(t);
+      if (q.self) q.self = tr(*q.self);
+      for (QuantifiedMember& m : q.members)
+        for (std::vector<Literal>& c : m.cases)
+          for (Literal& l : c) l.fluent = tr_fluent(l.fluent), l.value = tr(l.value);
+      s.quantified.push_back(std::move(q));
+    }
     if (n.parent < 0) s.reason = reason;
     steps_.push_back(std::move(s));
     net_.add_node(steps_.back().name);
@@ -100,6 +113,7 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     const int s = first + static_cast<int>(a);
     for (const Literal& l : steps_[static_cast<std::size_t>(s)].preconditions) add_open(s, l, true);
     for (const Literal& l : steps_[static_cast<std::size_t>(s)].subgoals) add_open(s, l, false);
+    for (const Quantified& q : steps_[static_cast<std::size_t>(s)].quantified) add_quantified(s, q);
   }
   // New steps may threaten every link there is.
   for (std::size_t s = static_cast<std::size_t>(first); s < steps_.size(); ++s) {
@@ -124,7 +138,17 @@ int PartialPlan::add_link(int producer, int effect, int consumer, const Literal&
 
 void PartialPlan::add_open(int step, const Literal& l, bool precondition, std::vector<int> after) {
   open_by_attr_[l.fluent.attr].push_back(open_.size());
-  open_.push_back(Open{step, l, precondition, std::move(after), false});
+  open_.push_back(Open{step, l, precondition, std::move(after), false, {}, nullptr, nullptr});
+}
+
+void PartialPlan::add_quantified(int step, const Quantified& q) {
+  for (const QuantifiedMember& m : q.members) {
+    if (std::find(objects_.begin(), objects_.end(), m.object) == objects_.end() || m.cases.empty()) continue;
+    Open o{step, m.cases.front().empty() ? Literal{} : m.cases.front().front(), q.origin->precondition, {}, false,
+           m.cases, q.origin, m.object};
+    // Not indexed by attribute: what an insertion gives is counted on plain conditions only.
+    open_.push_back(std::move(o));
+  }
 }
 
 const std::vector<std::size_t>& PartialPlan::open_on(Symbol attr) const {

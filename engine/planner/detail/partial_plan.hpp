@@ -16,13 +16,18 @@ namespace aip::planner::detail {
 inline constexpr int init_step = 0;
 inline constexpr int goal_step = 1;
 
-/// A condition of a step still to be given by a causal link.
+/// A condition of a step still to be given by a causal link; or, with `cases`, one member of a
+/// quantified condition, to be given by choosing one of its cases (whose literals become open
+/// conditions of the step). `lit` is then the first literal of its body, for display.
 struct Open {
   int step = 0;
   Literal lit;
   bool precondition = false;  ///< establish by reuse only
   std::vector<int> after;     ///< its establisher must end after each of these (white knights)
   bool done = false;
+  std::vector<std::vector<Literal>> cases;
+  const model::Forall* forall = nullptr;    ///< with cases: the quantified condition
+  const model::Instance* member = nullptr;  ///< with cases: the object it is for
 };
 
 /// Step `step` may defeat link `link`.
@@ -59,6 +64,8 @@ class PartialPlan {
   /// A causal link, and its threats from every step with effects.
   int add_link(int producer, int effect, int consumer, const Literal& l, bool rescue = false);
   void add_open(int step, const Literal& l, bool precondition, std::vector<int> after = {});
+  /// Opens, for each member of `q` in the world, the choice of one of its cases.
+  void add_quantified(int step, const Quantified& q);
 
   void set_open_done(std::size_t i);
   void set_threat_done(std::size_t i);
@@ -103,6 +110,7 @@ class PartialPlan {
   };
 
   Bindings bindings_;
+  std::vector<const model::Instance*> objects_;  ///< the world's, which quantified conditions range over
   std::vector<PlanStep> steps_;
   std::vector<CausalLink> links_;
   std::vector<Open> open_;

@@ -9,6 +9,8 @@
 namespace aip::planner::detail {
 
 std::string Search::describe(const Open& o, const Plan& p) const {
+  if (o.forall && o.member)
+    return fmt::format("{} (for {}) for {}", model::to_string(*o.forall), o.member->name, plan_.step(o.step).name);
   return fmt::format("{} for {}", to_string(d_, p, o.lit), plan_.step(o.step).name);
 }
 
