@@ -1,5 +1,5 @@
-// Quantified conditions in the planner and the checker: a plan for every member of a range, and a
-// checker that reads the condition itself.
+// Quantified conditions in the planner and the checker: a plan for every member of a range, a
+// checker that reads the condition itself, and the stdlib's interlocks on the shipped problems.
 #include <gtest/gtest.h>
 
 #include "aip/planner/planner.hpp"
@@ -118,6 +118,32 @@ TEST(Quantified, TheCheckerRejectsAPlanWhoseQuantifiedGoalFails) {
   const CheckResult c = check_plan(*p.domain, p.world.initial, g, goals);
   EXPECT_FALSE(c.ok);
   EXPECT_NE(c.failure.find("for valve-b"), std::string::npos) << c.failure;
+}
+
+// The stdlib's interlocks on the shipped goal problems: power comes on only after every
+// fastener of the unit now mounted is in and (pump) both of the loop's valves are open.
+void expect_power_last(const std::string& file, const std::string& problem, const std::string& power_switch,
+                       const std::vector<std::pair<std::string, std::string>>& before) {
+  Planned p = plan_of(testing::load_file(file), problem);
+  ASSERT_EQ(p.result.status, PlanResult::Status::found) << p.result.failure;
+  EXPECT_TRUE(p.result.check.ok) << p.result.check.failure;
+  const std::vector<int> on = steps_on(p, "rotate-cw", power_switch);
+  ASSERT_EQ(on.size(), 1U);
+  for (const auto& [primitive, object] : before) {
+    const std::vector<int> steps = steps_on(p, primitive, object);
+    ASSERT_FALSE(steps.empty()) << primitive << " " << object;
+    for (int s : steps) EXPECT_TRUE(ends_before_start(p.result.plan, s, on[0])) << primitive << " " << object;
+  }
+}
+
+TEST(Quantified, SwapMbsuPowersUpOnlyOnceTheSpareIsBolted) {
+  expect_power_last("examples/swap-oru.aip", "swap-mbsu-1", "channel-1-switch",
+                    {{"rotate-cw", "mbsu-2-bolt-a"}, {"rotate-cw", "mbsu-2-bolt-b"}});
+}
+
+TEST(Quantified, ReplacePumpStartsOnlyOnceBoltedAndBothValvesOpen) {
+  expect_power_last("examples/replace-pump.aip", "replace-pump-27", "ltl-pump-switch",
+                    {{"rotate-cw", "pump-28-bolt"}, {"rotate-ccw", "ltl-inlet-valve"}, {"rotate-ccw", "ltl-outlet-valve"}});
 }
 
 }  // namespace
