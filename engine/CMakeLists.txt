@@ -37,6 +37,7 @@ add_library(aip
   support/suggest.cpp
   model/units.cpp
   model/model.cpp
+  model/roles.cpp
   model/modules.cpp
   model/declare.cpp
   model/inheritance.cpp
@@ -63,6 +64,7 @@ add_library(aip
   translate/binding.cpp
   translate/step_constraints.cpp
   translate/step_model.cpp
+  translate/pose.cpp
   translate/simulation.cpp
   translate/agent_network.cpp
   translate/ordering.cpp

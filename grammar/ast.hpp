@@ -135,7 +135,13 @@ struct Emit : Located {
   std::vector<StringLit> lines;
 };
 
-using Member = x3::variant<Property, Assignment, Constraint, Can, Emit>;
+/// `role ROLE = PROPERTY`: the property that plays one of the engine's roles (docs/language.md).
+struct RoleDecl : Located {
+  Identifier role;
+  Identifier property;
+};
+
+using Member = x3::variant<Property, Assignment, Constraint, Can, Emit, RoleDecl>;
 
 struct Characteristic : Located {
   Identifier name;

@@ -23,6 +23,7 @@ BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Property, name, type, default_value
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Assignment, name, value)
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Can, primitives)
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Emit, target, primitive, params, lines)
+BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::RoleDecl, role, property)
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Characteristic, name, bases, members)
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Instance, kind, name, characteristics, members)
 BOOST_FUSION_ADAPT_STRUCT(aip::grammar::ast::Arg, value, type)

@@ -97,6 +97,7 @@ class Dumper {
         for (const ast::Identifier& i : c.primitives) names += " " + i.name;
         d.line(depth, c, "can" + names);
       }
+      void operator()(const ast::RoleDecl& r) const { d.line(depth, r, "role " + r.role.name + " = " + r.property.name); }
       void operator()(const ast::Emit& e) const {
         d.line(depth, e, "emit " + e.target.name + " " + e.primitive.name);
         d.params(depth + 1, e.params);

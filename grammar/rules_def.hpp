@@ -132,6 +132,7 @@ AIP_RULE(emit_lines, std::vector<ast::StringLit>, "an instruction string or a br
 AIP_RULE(backend_name, ast::Identifier, "the name of a backend, such as val2")
 AIP_RULE(emitted_primitive, ast::Identifier, "the name of the primitive after the backend's name")
 AIP_RULE(emit, ast::Emit, "an emit")
+AIP_RULE(role_decl, ast::RoleDecl, "a role ('role ROLE = PROPERTY')")
 AIP_RULE(member, ast::Member, "a member ('name = value', 'name : type', 'on', 'can' or 'emit')")
 AIP_RULE(members, std::vector<ast::Member>, "'{' and the members")
 AIP_RULE(characteristic, ast::Characteristic, "a characteristic")
@@ -253,7 +254,10 @@ auto const emit_lines_def = ('{' > *string_lit > close_lines) | x3::repeat(1)[st
 auto const backend_name_def = tokens::identifier_token;
 auto const emitted_primitive_def = tokens::identifier_token;
 auto const emit_def = kw("emit") > backend_name > emitted_primitive > param_list > emit_lines;
-auto const member_def = constraint | can | emit | property | assignment | (x3::omit[identifier] > after_property_name);
+// `role` is not reserved: after a property and a value have been tried, it starts a role.
+auto const role_decl_def = kw("role") > identifier > '=' > identifier;
+auto const member_def =
+    constraint | can | emit | property | assignment | role_decl | (x3::omit[identifier] > after_property_name);
 auto const members_def = '{' > *member > close_members;
 auto const characteristic_def = kw("characteristic") > identifier > -(':' > name_list) > -members;
 auto const instance_kind_def = kw_text("object") | kw_text("agent");
@@ -290,7 +294,7 @@ auto const decl_def = import_decl | primitive_decl | characteristic | constraint
 BOOST_SPIRIT_DEFINE(identifier, variable, symbol, attribute_name, name_list, quantity, string_lit, bool_lit, nil_lit,
                     self_ref, path_root, path, triple, scalar, set_items, set_lit, operand, element_type, type_ref,
                     compare_op, condition, block_kind, block, param, params, param_list, import_path, import_decl,
-                    primitive_decl, constraint, property, assignment, primitive_names, can, emit_lines, emit, member,
+                    primitive_decl, constraint, property, assignment, primitive_names, can, emit_lines, emit, role_decl, member,
                     members, backend_name, emitted_primitive, characteristic, instance_kind, instance, arg, args, call,
                     subtask, relation_name, base_relation, relation_names, relation_set, link_target, link, task_member,
                     task, state_kind, state_block, perform, agent_names, agent_list, problem_member, problem, decl)

@@ -301,6 +301,8 @@ void Analyzer::analyse_instance_members(Instance& inst, const ast::Instance& a) 
     } else if (const auto* con = boost::get<ast::Constraint>(&m)) {
       diags_.report(diag::DiagId::sema_member_not_allowed, range(*con), "a constraint",
                     "an object or agent (attach it to a characteristic)");
+    } else if (const auto* r = boost::get<ast::RoleDecl>(&m)) {
+      diags_.report(diag::DiagId::sema_member_not_allowed, range(*r), "a role", "an object or agent (bind it in a characteristic)");
     }
   }
   for (const Emit& e : inst.own_emits) inst.emits.push_back(&e);

@@ -243,8 +243,38 @@ void Analyzer::analyse_members(Characteristic& c, const ast::Characteristic& a) 
         if (std::find(c.can.begin(), c.can.end(), p) == c.can.end()) c.can.push_back(p);
     } else if (const auto* e = boost::get<ast::Emit>(&m)) {
       c.emits.push_back(analyse_emit(*e));
+    } else if (const auto* r = boost::get<ast::RoleDecl>(&m)) {
+      analyse_role(c, *r);
     }
   }
+}
+
+// `role ROLE = PROPERTY`: a property visible here, of the role's type; one property per role in
+// the whole model (two libraries may both bind it, to the same name).
+void Analyzer::analyse_role(const Characteristic& c, const ast::RoleDecl& r) {
+  const std::optional<Role> role = role_named(r.role.name);
+  if (!role) {
+    diags_.report(diag::DiagId::sema_unknown_role, range(r.role), r.role.name, role_names());
+    return;
+  }
+  const Property* p = c.find_property(r.property.name);
+  if (!p) {
+    diags_.report(diag::DiagId::sema_unknown_property, range(r.property), c.name, r.property.name);
+    return;
+  }
+  if (!role_accepts(*role, p->type)) {
+    auto d = diags_.report(diag::DiagId::sema_role_type, range(r.property), r.role.name, role_type_text(*role),
+                           p->name, to_string(p->type));
+    note_at(d, diag::DiagId::note_declared_in, p->where, p->declared_in->name);
+    return;
+  }
+  std::optional<RoleBinding>& bound = model_.roles[static_cast<std::size_t>(*role)];
+  if (bound && bound->property != p->name) {
+    auto d = diags_.report(diag::DiagId::sema_role_conflict, range(r.property), r.role.name, p->name, bound->property);
+    note_at(d, diag::DiagId::note_role_bound_here, bound->where, r.role.name, bound->property);
+    return;
+  }
+  if (!bound) bound = RoleBinding{p->name, &c, range(r)};
 }
 
 std::vector<std::string> names_of(const std::vector<const Property*>& properties) {

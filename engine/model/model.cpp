@@ -129,4 +129,9 @@ const Instance* Model::instance(std::string_view name) const { return find(insta
 const Task* Model::task(std::string_view name) const { return find(task_index, name); }
 const Problem* Model::problem(std::string_view name) const { return find(problem_index, name); }
 
+std::optional<std::string_view> Model::role(Role r) const {
+  const std::optional<RoleBinding>& b = roles[static_cast<std::size_t>(r)];
+  return b ? std::optional<std::string_view>(b->property) : std::nullopt;
+}
+
 }  // namespace aip::model

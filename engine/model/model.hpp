@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aip/diag/source.hpp"
+#include "aip/model/roles.hpp"
 #include "aip/model/units.hpp"
 #include "aip/temporal/explain.hpp"
 #include "aip/temporal/network.hpp"
@@ -233,6 +234,11 @@ class Model {
   std::deque<Task> tasks;
   std::deque<Problem> problems;
   std::vector<std::string> files;  ///< every file read, in load order
+  RoleTable roles;                 ///< per role, the property bound to it, if any
+
+  /// The property that plays `r`, or nullopt when no `role` member binds it: the check that
+  /// needs it cannot be made, and says so.
+  [[nodiscard]] std::optional<std::string_view> role(Role r) const;
 
   [[nodiscard]] const Primitive* primitive(std::string_view name) const;
   [[nodiscard]] const Characteristic* characteristic(std::string_view name) const;

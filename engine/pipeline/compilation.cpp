@@ -148,6 +148,7 @@ const Translation& Compilation::translate(const Planned& planned, const model::I
   Translation& out = translations_.emplace_back();
   out.planned = &planned;
   out.plan = translate::translate(domain(), planned.world, planned.result.plan, agent, options);
+  if (report == Report::diagnostics) report_unchecked(diags_, out);
   if (report == Report::diagnostics && (!out.plan.accepted || out.plan.limit)) report_rejection(diags_, domain(), out);
   return out;
 }

@@ -65,6 +65,13 @@ void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned) 
   }
 }
 
+void report_unchecked(diag::DiagnosticEngine& diags, const Translation& translation) {
+  for (const std::string& what : translation.plan.unchecked) {
+    diags.report(diag::DiagId::translate_unchecked, translation.plan.agent->where, translation.planned->problem->name,
+                 translation.plan.agent->name, what);
+  }
+}
+
 void report_rejection(diag::DiagnosticEngine& diags, const planner::Domain& domain, const Translation& translation) {
   const translate::AgentPlan& r = translation.plan;
   const model::Problem& problem = *translation.planned->problem;

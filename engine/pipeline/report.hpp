@@ -16,4 +16,7 @@ void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned);
 /// error, or a warning when the translation was accepted anyway (closure's list is incomplete).
 void report_rejection(diag::DiagnosticEngine& diags, const planner::Domain& domain, const Translation& translation);
 
+/// Warnings at the agent for the checks a translation could not make: a role they need is not bound.
+void report_unchecked(diag::DiagnosticEngine& diags, const Translation& translation);
+
 }  // namespace aip::pipeline

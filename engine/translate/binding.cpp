@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -22,15 +23,49 @@ void set_class(planner::Plan& plan, planner::VarId rep, ConstId value) {
   }
 }
 
-// The objects of the world, in its order, that class `c` may be: those with its restriction
-// that the plan's separations keep apart from nothing already `chosen` they must differ from.
+// True if a variable of the plan is in class `c`.
+bool in_class(const planner::Plan& plan, Term t, Term c) {
+  if (!t.is_var()) return false;
+  return t == c || (t.id < plan.classes.size() && plan.classes[t.id] == c);
+}
+
+// What the plan asks of class `c`'s object: for each property the plan's conditions and effects
+// read or write of it, the characteristics that declare that property (it must have one). A
+// variable with no declared type (`pump-27.fastener`, the value of a property read through a
+// chain) is thus still an object of the kind the plan uses it as, never an agent or a place.
+std::vector<std::vector<const model::Characteristic*>> uses(const planner::Domain& d, const planner::Plan& plan, Term c) {
+  std::vector<std::vector<const model::Characteristic*>> out;
+  std::set<planner::Symbol> seen;
+  auto note = [&](const planner::Fluent& f) {
+    if (!f.args.empty() && in_class(plan, f.args[0], c) && seen.insert(f.attr).second) {
+      out.push_back(d.declaring(d.symbols.name(f.attr)));
+    }
+  };
+  for (const planner::PlanStep& s : plan.steps) {
+    for (const auto* list : {&s.subgoals, &s.preconditions}) {
+      for (const planner::Literal& l : *list) note(l.fluent);
+    }
+    for (const planner::Effect& e : s.effects) note(e.fluent);
+  }
+  return out;
+}
+
+// The objects of the world, in its order, that class `c` may be: those with its restriction and
+// the properties the plan uses of it, not agents unless its restriction asks for one, that the
+// plan's separations keep apart from nothing already `chosen` they must differ from.
 std::vector<ConstId> candidates(planner::Domain& d, const planner::World& world, const planner::Plan& plan, Term c,
                                 const std::map<planner::VarId, ConstId>& chosen, std::size_t max_candidates) {
   std::vector<ConstId> fits;
+  const auto used = uses(d, plan, c);
   for (const model::Instance* x : world.objects) {
     if (fits.size() >= max_candidates) break;
     const model::Characteristic* r = plan.vars.vars[c.id].restriction;
     if (r && !x->has(r)) continue;
+    if (x->is_agent && !r) continue;
+    const bool has_uses = std::all_of(used.begin(), used.end(), [&](const auto& declaring) {
+      return declaring.empty() || std::any_of(declaring.begin(), declaring.end(), [&](const model::Characteristic* k) { return x->has(k); });
+    });
+    if (!has_uses) continue;
     const ConstId k = d.constants.object(x);
     const bool apart = std::all_of(plan.distinct.begin(), plan.distinct.end(), [&](const auto& p) {
       const Term other = p.first == c ? p.second : p.second == c ? p.first : Term::var(c.id);

@@ -9,6 +9,7 @@
 
 #include "aip/translate/detail/physical.hpp"
 #include "aip/translate/detail/step_constraints.hpp"
+#include "aip/translate/detail/step_model.hpp"
 
 namespace aip::translate {
 
@@ -54,10 +55,26 @@ std::vector<Rejection> detail::physical_rejections(planner::Domain& d, const pla
                                                    const std::set<std::string>& written) {
   std::vector<Rejection> out;
   const ConstId self = d.constants.object(&agent);
+  const std::optional<std::string_view> payload = d.model.role(model::Role::payload);
+  const std::optional<std::string_view> hands_needed = d.model.role(model::Role::hands_needed);
+  const int arms = capacity(d.model, agent);
   for (std::size_t i = 2; i < plan.steps.size(); ++i) {
     const planner::PlanStep& s = plan.steps[i];
     if (!s.primitive) continue;
     const std::string call = planner::call_text(d, plan, s);
+    // The arms that carry the step's object share its load: the payload is per arm, and an
+    // object that needs several hands is carried with that many (as many as the agent has).
+    int hands = 1;
+    const std::vector<planner::Term> args = detail::bound_args(plan, s);
+    if (hands_needed && !args.empty() && !args[0].is_var()) {
+      const std::optional<ConstId> h = planner::path_value(d, world.initial, args[0].id, {std::string(*hands_needed)});
+      if (h && d.constants.value(*h).kind == model::Value::Kind::quantity) {
+        hands = std::clamp(static_cast<int>(d.constants.value(*h).quantity.si), 1, arms);
+      }
+    }
+    auto shared = [&](const model::Path& p) {
+      return hands > 1 && payload && p.root.kind == model::Term::Kind::self && p.attrs.size() == 1 && p.attrs[0] == *payload;
+    };
     if (std::find(agent.can.begin(), agent.can.end(), s.primitive) == agent.can.end()) {
       Rejection r;
       r.kind = Rejection::Kind::capability;
@@ -72,7 +89,13 @@ std::vector<Rejection> detail::physical_rejections(planner::Domain& d, const pla
       // These properties never change: their values are the initial state's.
       auto value = [&](const model::Path& p) -> std::optional<ConstId> {
         const std::optional<ConstId> r = root(p);
-        return r ? planner::path_value(d, world.initial, *r, p.attrs) : std::nullopt;
+        std::optional<ConstId> v = r ? planner::path_value(d, world.initial, *r, p.attrs) : std::nullopt;
+        if (v && shared(p) && d.constants.value(*v).kind == model::Value::Kind::quantity) {
+          model::Value all = d.constants.value(*v);
+          all.quantity.si *= hands;
+          v = d.constants.intern(all);
+        }
+        return v;
       };
       // `pump-27.mass = 14 kg`: the path with its root as bound, and its value.
       auto shown = [&](const model::Path& p, ConstId v) {
@@ -80,6 +103,11 @@ std::vector<Rejection> detail::physical_rejections(planner::Domain& d, const pla
         if (const std::optional<ConstId> r = root(p); r && p.root.kind != model::Term::Kind::value) {
           text = model::to_string(d.constants.value(*r));
           for (const std::string& attr : p.attrs) text += "." + attr;
+        }
+        if (shared(p)) {
+          model::Value one = d.constants.value(v);
+          one.quantity.si /= hands;
+          return fmt::format("{} = {} per arm × {} hands", text, model::to_string(one), hands);
         }
         return text + " = " + model::to_string(d.constants.value(v));
       };

@@ -134,8 +134,8 @@ std::vector<int> Simulation::arm_preference(const std::map<ConstId, int>& last_a
 // Where step `s`'s patient is as the ordering stands: its `location`, if that is a place.
 std::optional<ConstId> Simulation::place_of(const Overlay& world, int s) const {
   const std::optional<ConstId> o = m_.patient(s);
-  if (!o) return std::nullopt;
-  const std::optional<ConstId> at = world.get(Fluent{m_.location, {Term::constant(*o)}});
+  if (!o || !m_.location) return std::nullopt;
+  const std::optional<ConstId> at = world.get(Fluent{*m_.location, {Term::constant(*o)}});
   if (!at || d_.constants.value(*at).kind != model::Value::Kind::object) return std::nullopt;
   return at;
 }
@@ -147,9 +147,8 @@ bool Simulation::within_reach(ConstId a, ConstId b) const {
   if (a == b) return true;
   auto coordinates = [&](ConstId c) -> const model::Value* {
     const model::Instance* o = d_.constants.value(c).object;
-    if (!o) return nullptr;
-    auto it = o->values.find("coordinates");
-    return it != o->values.end() && it->second.kind == model::Value::Kind::position ? &it->second : nullptr;
+    const model::Value* v = o ? model::role_value(d_.model, *o, model::Role::coordinates) : nullptr;
+    return v && v->kind == model::Value::Kind::position ? v : nullptr;
   };
   const model::Value* pa = coordinates(a);
   const model::Value* pb = coordinates(b);

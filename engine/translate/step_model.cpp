@@ -8,6 +8,7 @@
 
 #include "aip/translate/detail/step_constraints.hpp"
 #include "aip/translate/physical.hpp"
+#include "aip/translate/pose.hpp"
 
 namespace aip::translate::detail {
 
@@ -24,10 +25,10 @@ bool PlanModel::related(int x, int y) const {
 
 std::string PlanModel::name(int s) const { return fmt::format("{} {}", step(s).name, of(s).call); }
 
-int capacity(const model::Instance& agent) {
-  auto it = agent.values.find("arms");
-  if (it == agent.values.end() || it->second.kind != model::Value::Kind::quantity) return 1;
-  return std::max(1, static_cast<int>(it->second.quantity.si));
+int capacity(const model::Model& m, const model::Instance& agent) {
+  const model::Value* v = model::role_value(m, agent, model::Role::arms);
+  if (!v || v->kind != model::Value::Kind::quantity) return 1;
+  return std::max(1, static_cast<int>(v->quantity.si));
 }
 
 namespace {
@@ -36,7 +37,9 @@ namespace {
 // of the agent's state (where it is) is the agent's.
 std::set<Symbol> per_arm_properties(planner::Domain& d, const model::Instance& agent, const std::set<std::string>& written) {
   std::set<Symbol> out;
-  const auto& arm_kinds = d.declaring("arms");  // the characteristics that declare `arms`
+  const std::optional<std::string_view> arms = d.model.role(model::Role::arms);
+  if (!arms) return out;
+  const auto& arm_kinds = d.declaring(*arms);  // the characteristics that declare the arms
   for (const model::Property* q : agent.properties) {
     if (written.count(q->name) && std::find(arm_kinds.begin(), arm_kinds.end(), q->declared_in) != arm_kinds.end()) {
       out.insert(d.symbols.intern(q->name));
@@ -77,6 +80,29 @@ void model_agent_rules(planner::Domain& d, const model::Instance& agent, ConstId
 
 }  // namespace
 
+std::vector<std::string> unchecked_roles(const model::Model& lib, const PlanModel& model) {
+  std::vector<std::string> out;
+  auto need = [&](model::Role r, std::string_view check) {
+    if (lib.role(r)) return;
+    out.push_back(fmt::format("{} not checked: no property plays role '{}' (bind one with `role {} = PROPERTY`)", check,
+                              model::role_name(r), model::role_name(r)));
+  };
+  need(model::Role::arms, "the agent's arms are taken as one, its concurrency");
+  if (fixed_pose(lib, *model.agent)) {
+    // A mounted agent: the reach from its shoulder to every object it handles.
+    need(model::Role::coordinates, "the reach from the mount is");
+    if (!model.reach) out.push_back(fmt::format("the reach from the mount is not checked: {} gives no reach", model.agent->name));
+  }
+  if (model.capacity > 1) {
+    // Two hands at once: each within reach of the other's object, each object's hands counted.
+    for (model::Role r : {model::Role::location, model::Role::coordinates, model::Role::reach}) {
+      need(r, "two hands at once are");
+    }
+    need(model::Role::hands_needed, "the hands an object needs are");
+  }
+  return out;
+}
+
 PlanModel model_plan(planner::Domain& d, const planner::World& world, const planner::Plan& plan,
                      const model::Instance& agent, const std::set<std::string>& written) {
   PlanModel out;
@@ -85,7 +111,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
   planner::GroundPlan g = planner::ground(d, plan, &out.goals);
   out.steps.resize(plan.steps.size());
   const ConstId self = d.constants.object(&agent);
-  out.capacity = capacity(agent);
+  out.capacity = capacity(d.model, agent);
   if (out.capacity > 1) out.per_arm = per_arm_properties(d, agent, written);
   for (int a = 0; a < out.capacity; ++a) {
     model::Value v;
@@ -93,10 +119,16 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
     v.quantity.si = a;
     out.arm_consts.push_back(d.constants.intern(v));
   }
-  const Symbol hands_needed = d.symbols.intern("hands-needed");
-  out.location = d.symbols.intern("location");
-  if (auto r = agent.values.find("reach"); r != agent.values.end() && r->second.kind == model::Value::Kind::quantity) {
-    out.reach = r->second.quantity.si;
+  // The properties read by meaning, as the library's roles name them; a check that needs one
+  // the library does not bind is listed as not made (`unchecked`), never skipped silently.
+  auto role = [&](model::Role r) -> std::optional<Symbol> {
+    const std::optional<std::string_view> name = d.model.role(r);
+    return name ? std::optional<Symbol>(d.symbols.intern(std::string(*name))) : std::nullopt;
+  };
+  const std::optional<Symbol> hands_needed = role(model::Role::hands_needed);
+  out.location = role(model::Role::location);
+  if (const model::Value* r = model::role_value(d.model, agent, model::Role::reach); r && r->kind == model::Value::Kind::quantity) {
+    out.reach = r->quantity.si;
   }
   for (std::size_t i = 2; i < plan.steps.size(); ++i) {
     const planner::PlanStep& s = plan.steps[i];
@@ -109,7 +141,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
     if (!s.primitive) continue;
     out.primitives.push_back(static_cast<int>(i));
     if (!args.empty() && !args[0].is_var()) {
-      if (auto h = world.initial.get(Fluent{hands_needed, {args[0]}})) {
+      if (auto h = hands_needed ? world.initial.get(Fluent{*hands_needed, {args[0]}}) : std::nullopt) {
         const model::Value& hv = d.constants.value(*h);
         if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, out.capacity);
       }

@@ -12,6 +12,7 @@
 #include "aip/translate/detail/binding.hpp"
 #include "aip/translate/detail/methods.hpp"
 #include "aip/translate/detail/physical.hpp"
+#include "aip/translate/detail/reach.hpp"
 #include "aip/translate/detail/relations.hpp"
 #include "aip/translate/detail/simulation.hpp"
 #include "aip/translate/detail/step_model.hpp"
@@ -71,9 +72,12 @@ void run(planner::Domain& d, const planner::World& world, const model::Instance&
   detail::bind_variables(d, world, out.plan, agent, written, options.limits.max_candidates, out.bindings, out.rejections);
   if (!out.rejections.empty()) return;
   for (Rejection& r : detail::physical_rejections(d, world, out.plan, agent, written)) out.rejections.push_back(std::move(r));
-  if (!out.rejections.empty()) return;
   const detail::PlanModel model = detail::model_plan(d, world, out.plan, agent, written);
   out.capacity = model.capacity;
+  out.unchecked = detail::unchecked_roles(d.model, model);
+  // A fixed agent's reach is physical too: where the objects are, not what the order does.
+  for (Rejection& r : detail::reach_rejections(d, world, model, agent)) out.rejections.push_back(std::move(r));
+  if (!out.rejections.empty()) return;
   out.network = out.plan.network;
   const detail::Simulation sim(d, model);
   if (options.method == Method::endpoint) detail::derive_by_endpoint(model, sim, world.initial, options.limits, out);

@@ -80,6 +80,9 @@ struct AgentPlan {
   bool accepted = false;
   bool limit = false;                   ///< a limit stopped the search before a verdict
   std::vector<Rejection> rejections;    ///< every reason, when rejected (and the limit, if hit)
+  /// Checks that could not be made because the library binds no property to a role they need
+  /// (`two hands at once are not checked for reach: no property plays role 'coordinates'`).
+  std::vector<std::string> unchecked;
   planner::Plan plan;                   ///< the plan as bound for the agent
   std::vector<Binding> bindings;
   int capacity = 1;                     ///< arms that act at the same time

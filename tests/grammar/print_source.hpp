@@ -71,6 +71,7 @@ class SourcePrinter {
       return "emit " + e.target.name + " " + e.primitive.name + params(e.params) + " { " + join(e.lines, " ", string) +
              " }";
     }
+    std::string operator()(const ast::RoleDecl& r) const { return "role " + r.role.name + " = " + r.property.name; }
   };
 
   struct TaskMember {

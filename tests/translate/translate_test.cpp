@@ -92,7 +92,7 @@ TEST(Translate, TheOneArmedRobotIsResequencedAndTwoArmedOnesWorkTwoPlacesOnlyWit
     EXPECT_EQ(widest_stage(puma->result), 1U) << problem;  // one arm: one step at a time
     EXPECT_FALSE(puma->result.pruned.empty()) << problem;  // relations allowing overlap narrowed
     // Two arms: steps at once only at places within the agent's reach of each other (0.72 m for
-    // the robot, 0.7 m for a crewmember; the spares bag is 1.3 m from the rack). The simulator
+    // the robot, 0.7 m for a crewmember; the spares bag is 0.78 m from the rack's front). The simulator
     // reaches everywhere and keeps the plan's simultaneous steps.
     for (const auto& [file, agent, reach] : std::vector<std::tuple<std::string, std::string, double>>{
              {"dual-arm-robot.aip", "dual-arm-robot", 0.72}, {"crew.aip", "crew-novice", 0.7}, {"simulator.aip", "simulator", 1000}}) {
@@ -158,7 +158,7 @@ TEST(Translate, HoldingTheCoverAndTheFilterAtOnceNeedsTwoHands) {
 const char* const widgets = R"(import "stdlib/objects"
 import "agents/puma-560"
 import "agents/dual-arm-robot"
-object bench : location { coordinates = (0 m, 0 m, 0 m) }
+object bench : location { coordinates = (2.0 m, 0.3 m, 1.1 m) }
 object w1 : physical-object { location = bench   mass = 0.2 kg   grip-width = 20 mm }
 object w2 : physical-object { location = bench   mass = 0.2 kg   grip-width = 20 mm }
 )";

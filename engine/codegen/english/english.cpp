@@ -67,8 +67,8 @@ class English {
   English(const Input& in, const OptionValues& o) : in_(in), d_(in.domain), p_(in.translation->plan), agent_(*in.translation->agent) {
     const std::string& level = o.text("level");
     if (level == "auto") {
-      auto it = agent_.values.find("skill-level");
-      expert_ = it != agent_.values.end() && it->second.text == "expert";
+      const model::Value* v = model::role_value(d_.model, agent_, model::Role::skill_level);
+      expert_ = v && v->text == "expert";
     } else {
       expert_ = level == "expert";
     }
@@ -139,13 +139,11 @@ class English {
         for (const model::Instance* o : objects(s)) {
           if (!seen.insert(o->name).second || o->is_agent) continue;
           std::string where;
-          if (auto it = o->values.find("location"); it != o->values.end() && it->second.kind == model::Value::Kind::object) {
-            where = ", at " + spoken_value(it->second);
-          }
+          const model::Value* at = model::role_value(d_.model, *o, model::Role::location);
+          if (at && at->kind == model::Value::Kind::object) where = ", at " + spoken_value(*at);
           std::string mass;
-          if (auto it = o->values.find("mass"); it != o->values.end() && it->second.kind == model::Value::Kind::quantity) {
-            mass = ", " + spoken_value(it->second);
-          }
+          const model::Value* kg = model::role_value(d_.model, *o, model::Role::mass);
+          if (kg && kg->kind == model::Value::Kind::quantity) mass = ", " + spoken_value(*kg);
           const std::string kind = o->characteristics.empty() ? "object" : o->characteristics.front()->name;
           out += fmt::format("  {:<20} {}{}{}\n", o->name, kind, mass, where);
         }

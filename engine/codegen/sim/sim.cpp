@@ -100,7 +100,17 @@ class Stream {
   Json agent_json() const {
     Json is = Json::array();
     for (const model::Characteristic* c : agent_.linearization) is.push_back(c->name);
-    return {{"name", agent_.name}, {"arms", r_.capacity}, {"is", std::move(is)}, {"source", position(in_.sources, agent_.where)}};
+    // The properties the page reads by meaning (where things are, what a hand holds), by role.
+    Json roles = Json::object();
+    for (std::size_t i = 0; i < model::role_count; ++i) {
+      const auto role = static_cast<model::Role>(i);
+      if (const auto name = d_.model.role(role)) roles[std::string(model::role_name(role))] = std::string(*name);
+    }
+    return {{"name", agent_.name},
+            {"arms", r_.capacity},
+            {"is", std::move(is)},
+            {"roles", std::move(roles)},
+            {"source", position(in_.sources, agent_.where)}};
   }
 
   // Every object of the world but the agents, with what a renderer draws it by.
@@ -115,7 +125,7 @@ class Stream {
         auto it = o->values.find(name);
         return it == o->values.end() ? nullptr : &it->second;
       };
-      const model::Value* at = value("coordinates");
+      const model::Value* at = model::role_value(in_.domain.model, *o, model::Role::coordinates);
       x["coordinates"] = at && at->kind == model::Value::Kind::position ? position_json(at->position) : Json(nullptr);
       const model::Value* size = value("size");
       x["size"] = size && size->kind == model::Value::Kind::quantity ? Json(size->quantity.si) : Json(nullptr);

@@ -49,9 +49,8 @@ class Val2 {
 
   std::string run() {
     for (const model::Instance* o : in_.world.objects) {
-      if (auto it = o->values.find("coordinates"); it != o->values.end() && it->second.kind == model::Value::Kind::position) {
-        where_[o] = place(o, it->second);
-      }
+      const model::Value* at = model::role_value(d_.model, *o, model::Role::coordinates);
+      if (at && at->kind == model::Value::Kind::position) where_[o] = place(o, *at);
     }
     const model::Characteristic* fragile = in_.domain.model.characteristic("fragile-object");
     std::string body;
@@ -138,7 +137,7 @@ class Val2 {
   // An object's coordinates written by the step move its location.
   void follow_effects(const planner::PlanStep& st) {
     for (const planner::Effect& e : st.effects) {
-      if (d_.symbols.name(e.fluent.attr) != "coordinates" || e.fluent.args.empty()) continue;
+      if (d_.symbols.name(e.fluent.attr) != d_.model.role(model::Role::coordinates) || e.fluent.args.empty()) continue;
       const model::Value* owner = argument_value(d_, p_, e.fluent.args[0]);
       const model::Value* pos = argument_value(d_, p_, e.value);
       if (owner && owner->kind == model::Value::Kind::object && pos && pos->kind == model::Value::Kind::position) {

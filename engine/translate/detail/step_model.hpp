@@ -59,7 +59,7 @@ struct PlanModel {
   std::vector<int> levels;
   std::set<planner::Symbol> per_arm;          ///< agent properties each arm has its own of
   std::vector<planner::ConstId> arm_consts;   ///< per arm: the constant that names it in a fluent
-  planner::Symbol location = 0;               ///< `location`: where an object is
+  std::optional<planner::Symbol> location;    ///< the property of role `location`, if bound
   std::optional<double> reach;                ///< the agent's reach, metres, if it gives one
 
   [[nodiscard]] const planner::PlanStep& step(int s) const { return plan->steps[static_cast<std::size_t>(s)]; }
@@ -77,8 +77,12 @@ struct PlanModel {
   [[nodiscard]] std::string name(int s) const;
 };
 
-/// The agent's arms (`arms`, at least 1).
-[[nodiscard]] int capacity(const model::Instance& agent);
+/// The agent's arms (the property of role `arms`, at least 1).
+[[nodiscard]] int capacity(const model::Model& m, const model::Instance& agent);
+
+/// The checks `model` cannot make for want of a role the library does not bind, each saying
+/// which role; empty when every check it needs can be made.
+[[nodiscard]] std::vector<std::string> unchecked_roles(const model::Model& lib, const PlanModel& model);
 
 /// Models every step of `plan` (bound for `agent`, found for `world`); `written` is
 /// `written_attributes(d.model)`.

@@ -1,0 +1,254 @@
+// An independent geometric checker of accepted schedules, with its own reading of the world (the
+// standard library's property names, its own distances, its own state replay): every shipped
+// problem for every shipped agent, and random worlds with random mounts, positions and reaches.
+// For every accepted schedule: each hand does one step at a time; nothing behind a cover in
+// place is reached for; a fixed agent reaches, from its shoulder, every object a step handles and
+// every object it holds, at every stage; a mobile agent's two hands at once work within its
+// reach of each other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "translate/support.hpp"
+
+namespace aip::translate {
+namespace {
+
+using testing::translate_shipped;
+using testing::translate_text;
+using testing::Translated;
+
+using P3 = std::array<double, 3>;
+
+std::optional<P3> as_point(const model::Value& v) {
+  if (v.kind != model::Value::Kind::position || v.position.size() != 3) return std::nullopt;
+  return P3{v.position[0].si, v.position[1].si, v.position[2].si};
+}
+
+double quantity(const model::Instance& a, const char* name, double otherwise) {
+  auto it = a.values.find(name);
+  return it != a.values.end() && it->second.kind == model::Value::Kind::quantity ? it->second.quantity.si : otherwise;
+}
+
+double dist(const P3& a, const P3& b) { return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])); }
+
+class Checker {
+ public:
+  explicit Checker(const Translated& t) : d_(*t.domain), r_(t.result), state_(t.world.initial) {
+    coordinates_ = d_.symbols.intern("coordinates");
+    location_ = d_.symbols.intern("location");
+    holding_ = d_.symbols.intern("holding");
+    const model::Instance& a = *r_.agent;
+    reach_ = quantity(a, "reach", 0);
+    if (auto it = a.values.find("base"); it != a.values.end()) {
+      if (auto b = as_point(it->second)) shoulder_ = P3{(*b)[0], (*b)[1], (*b)[2] + quantity(a, "shoulder-height", 0)};
+    }
+  }
+
+  /// Every violation found, one line each; empty when the schedule keeps every rule.
+  std::string run() {
+    for (std::size_t k = 0; k < r_.stages.size(); ++k) {
+      check_stage(k, r_.stages[k]);
+      for (const StateWrite& w : r_.writes[k]) state_.set(w.fluent, w.value);
+    }
+    check_held(r_.stages.size());
+    return out_;
+  }
+
+ private:
+  // A step's arguments as the plan binds them, the objects among them.
+  std::vector<planner::ConstId> objects(int s) const {
+    std::vector<planner::ConstId> out;
+    for (planner::Term a : r_.plan.steps[static_cast<std::size_t>(s)].args) {
+      while (a.is_var() && a.id < r_.plan.values.size() && !(r_.plan.values[a.id] == a)) a = r_.plan.values[a.id];
+      if (!a.is_var() && d_.constants.value(a.id).kind == model::Value::Kind::object) out.push_back(a.id);
+    }
+    return out;
+  }
+  std::optional<planner::ConstId> get(planner::Symbol attr, planner::ConstId o) const {
+    return state_.get(planner::Fluent{attr, {planner::Term::constant(o)}});
+  }
+  // Where an object is now: its point, else the point of the place it is at.
+  std::optional<P3> where(planner::ConstId o) const {
+    if (auto c = get(coordinates_, o)) {
+      if (auto p = as_point(d_.constants.value(*c))) return p;
+    }
+    if (auto l = get(location_, o)) return where_place(*l);
+    return std::nullopt;
+  }
+  std::optional<P3> where_place(planner::ConstId place) const {
+    if (auto c = get(coordinates_, place)) return as_point(d_.constants.value(*c));
+    return std::nullopt;
+  }
+  std::string name(planner::ConstId c) const { return model::to_string(d_.constants.value(c)); }
+
+  void check_reach(std::size_t k, planner::ConstId o, const std::string& why) {
+    const std::optional<P3> p = where(o);
+    if (!p || !shoulder_) return;
+    const double r = dist(*p, *shoulder_);
+    if (r > reach_ + 1e-9) out_ += fmt::format("stage {}: {} {} is {:.3f} m from the shoulder, reach {:.3f} m\n", k, why, name(o), r, reach_);
+  }
+
+  // What the arms hold as stage k starts, within reach of a fixed agent's shoulder.
+  void check_held(std::size_t k) {
+    const planner::ConstId self = d_.constants.object(r_.agent);
+    for (int arm = 0; arm < r_.capacity; ++arm) {
+      model::Value v;
+      v.kind = model::Value::Kind::quantity;
+      v.quantity.si = arm;
+      const planner::ConstId a = d_.constants.intern(v);
+      for (const planner::Fluent& f : {planner::Fluent{holding_, {planner::Term::constant(self), planner::Term::constant(a)}},
+                                       planner::Fluent{holding_, {planner::Term::constant(self)}}}) {
+        const auto held = state_.get(f);
+        if (held && d_.constants.value(*held).kind == model::Value::Kind::object) check_reach(k, *held, "the held");
+      }
+    }
+  }
+
+  void check_stage(std::size_t k, const std::vector<int>& stage) {
+    // Each hand one step at a time, and no more hands than the agent has.
+    std::set<int> hands;
+    for (int s : stage) {
+      for (int arm : r_.arms[static_cast<std::size_t>(s)]) {
+        if (arm < 0 || arm >= r_.capacity) out_ += fmt::format("stage {}: step {} on arm {} of {}\n", k, s, arm, r_.capacity);
+        if (!hands.insert(arm).second) out_ += fmt::format("stage {}: arm {} does two steps at once\n", k, arm);
+      }
+    }
+    // Nothing behind a cover in place is reached for.
+    static const std::set<std::string> reaching{"grasp", "push", "pull", "move-left", "move-right", "rotate-cw", "rotate-ccw"};
+    const planner::Symbol attached = d_.symbols.intern("attached-p");
+    for (int s : stage) {
+      const planner::PlanStep& st = r_.plan.steps[static_cast<std::size_t>(s)];
+      if (!st.primitive || !reaching.count(st.primitive->name)) continue;
+      for (planner::ConstId o : objects(s)) {
+        const model::Instance* inst = d_.constants.value(o).object;
+        auto it = inst->values.find("access-cover");
+        if (it == inst->values.end() || it->second.kind != model::Value::Kind::object) continue;
+        const auto on = get(attached, d_.constants.object(it->second.object));
+        if (on && model::to_string(d_.constants.value(*on)) == "yes") {
+          out_ += fmt::format("stage {}: {} reaches {} behind {}, which is in place\n", k, st.primitive->name, inst->name,
+                              it->second.object->name);
+        }
+      }
+    }
+    if (shoulder_) {
+      for (int s : stage) {
+        for (planner::ConstId o : objects(s)) check_reach(k, o, "the handled");
+      }
+      check_held(k);
+      return;
+    }
+    // A mobile agent is in one place: two hands at once work within its reach of each other.
+    for (std::size_t i = 0; i < stage.size(); ++i) {
+      for (std::size_t j = i + 1; j < stage.size(); ++j) {
+        const auto oi = objects(stage[i]), oj = objects(stage[j]);
+        if (oi.empty() || oj.empty()) continue;
+        const auto li = get(location_, oi[0]), lj = get(location_, oj[0]);
+        if (!li || !lj || *li == *lj) continue;
+        const auto pi = where_place(*li), pj = where_place(*lj);
+        if (pi && pj && dist(*pi, *pj) > reach_ + 1e-9) {
+          out_ += fmt::format("stage {}: {} and {} are {:.3f} m apart at once, reach {:.3f} m\n", k, name(*li), name(*lj),
+                              dist(*pi, *pj), reach_);
+        }
+      }
+    }
+  }
+
+  planner::Domain& d_;
+  const AgentPlan& r_;
+  planner::State state_;
+  planner::Symbol coordinates_ = 0, location_ = 0, holding_ = 0;
+  double reach_ = 0;
+  std::optional<P3> shoulder_;
+  std::string out_;
+};
+
+TEST(GeometryCheck, EveryAcceptedScheduleOfEveryShippedProblemForEveryShippedAgentKeepsItsBody) {
+  const std::vector<std::pair<std::string, std::string>> agents{{"puma-560.aip", "puma-560"}, {"dual-arm-robot.aip", "dual-arm-robot"},
+      {"dexterous-robot.aip", "dexterous-robot"}, {"crew.aip", "crew-novice"}, {"crew.aip", "crew-expert"}, {"simulator.aip", "simulator"}};
+  const std::vector<std::pair<std::string, std::string>> problems{
+      {"examples/replace-pcb", "replace-board-7"},       {"examples/replace-pcb", "replace-board-7-by-task"},
+      {"examples/replace-pcb", "replace-board-7-rack-off"}, {"examples/replace-pcb", "replace-boards-2-and-7"},
+      {"examples/replace-pump", "replace-pump-27"},      {"examples/replace-pump", "replace-pump-27-by-task"},
+      {"examples/change-filter", "change-bfe-3"},        {"examples/change-filter", "change-bfe-3-by-task"},
+      {"examples/swap-oru", "swap-mbsu-1"},              {"examples/swap-oru", "swap-mbsu-1-by-task"}};
+  int accepted = 0;
+  for (const auto& [example, problem] : problems) {
+    for (const auto& [file, agent] : agents) {
+      auto t = translate_shipped(example, problem, file, agent);
+      if (!t->result.accepted) continue;
+      ++accepted;
+      EXPECT_EQ(Checker(*t).run(), "") << problem << " for " << agent;
+    }
+  }
+  EXPECT_GT(accepted, 20);
+}
+
+// A random world around a mounted arm: objects at random points, each to be carried to a random
+// place, the mount, its heading and the reach random too. Accepted means the checker finds
+// nothing; rejected for reach means some position really is out of reach.
+std::string random_world(std::mt19937& rng, int n, double& reach, std::vector<P3>& points, P3& shoulder) {
+  std::uniform_real_distribution<double> coord(-1.5, 1.5), r(0.4, 1.6), h(0, 360), sh(0, 0.8);
+  reach = r(rng);
+  const P3 base{coord(rng), coord(rng), 0.5 * coord(rng)};
+  const double up = sh(rng);
+  shoulder = {base[0], base[1], base[2] + up};
+  std::string text = fmt::format(R"(import "stdlib/objects"
+import "stdlib/agents"
+agent arm-x : one-arm-robot, fixed-base, parallel-gripper {{
+  payload = 5 kg   reach = {} m   force = 50 N   guarded-force = 5 N   torque = 5 Nm
+  base = ({} m, {} m, {} m)   heading = {} deg   shoulder-height = {} m
+  can {{ grasp, release, carry-to }}
+}}
+)",
+                                 reach, base[0], base[1], base[2], h(rng), up);
+  std::string calls, links;
+  points.clear();
+  for (int i = 0; i < n; ++i) {
+    const P3 from{shoulder[0] + coord(rng) * 0.8, shoulder[1] + coord(rng) * 0.8, shoulder[2] + coord(rng) * 0.5};
+    const P3 to{shoulder[0] + coord(rng) * 0.8, shoulder[1] + coord(rng) * 0.8, shoulder[2] + coord(rng) * 0.5};
+    points.push_back(from);
+    points.push_back(to);
+    text += fmt::format("object from-{0} : location {{ coordinates = ({1} m, {2} m, {3} m) }}\n"
+                        "object to-{0} : location {{ coordinates = ({4} m, {5} m, {6} m) }}\n"
+                        "object w-{0} : physical-object {{ location = from-{0}   coordinates = ({1} m, {2} m, {3} m)   "
+                        "mass = 0.1 kg   grip-width = 20 mm }}\n",
+                        i, from[0], from[1], from[2], to[0], to[1], to[2]);
+    calls += fmt::format("  take-{0} : grasp(w-{0})\n  carry-{0} : carry-to(w-{0}, to-{0})\n  drop-{0} : release(w-{0})\n", i);
+    links += fmt::format("  take-{0} [<, m] carry-{0}   carry-{0} [<, m] drop-{0}\n", i);
+    if (i > 0) links += fmt::format("  drop-{} [<, m] take-{}\n", i - 1, i);
+  }
+  text += "task tidy() {\n" + calls + links + "}\nproblem tidy-up { perform tidy() }\n";
+  return text;
+}
+
+TEST(GeometryCheck, RandomWorldsAroundAMountedArmAreAcceptedExactlyWhenEveryPositionIsInReach) {
+  std::mt19937 rng(14);
+  int accepted = 0, rejected = 0;
+  for (int round = 0; round < 40; ++round) {
+    double reach = 0;
+    std::vector<P3> points;
+    P3 shoulder{};
+    const std::string text = random_world(rng, 1 + round % 3, reach, points, shoulder);
+    auto t = translate_text(text, "tidy-up", "arm-x");
+    bool all_in = true;
+    for (const P3& p : points) all_in = all_in && dist(p, shoulder) <= reach;
+    EXPECT_EQ(t->result.accepted, all_in) << text << t->reasons();
+    if (t->result.accepted) {
+      ++accepted;
+      EXPECT_EQ(Checker(*t).run(), "") << text;
+    } else {
+      ++rejected;
+      EXPECT_TRUE(t->says("farther than its reach")) << t->reasons();
+    }
+  }
+  EXPECT_GT(accepted, 3);
+  EXPECT_GT(rejected, 3);
+}
+
+}  // namespace
+}  // namespace aip::translate
