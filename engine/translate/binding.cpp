@@ -50,6 +50,27 @@ std::vector<std::vector<const model::Characteristic*>> uses(const planner::Domai
   return out;
 }
 
+// True if some step of the plan reads or writes class `c`: in an argument, a condition or an
+// effect. A variable no step uses (one a task's condition named, resolved otherwise) needs no
+// object and is not reported.
+bool used(const planner::Plan& plan, Term c) {
+  auto fluent = [&](const planner::Fluent& f) {
+    return std::any_of(f.args.begin(), f.args.end(), [&](Term t) { return in_class(plan, t, c); });
+  };
+  for (const planner::PlanStep& s : plan.steps) {
+    if (std::any_of(s.args.begin(), s.args.end(), [&](Term t) { return in_class(plan, t, c); })) return true;
+    for (const auto* list : {&s.subgoals, &s.preconditions}) {
+      for (const planner::Literal& l : *list) {
+        if (fluent(l.fluent) || in_class(plan, l.value, c)) return true;
+      }
+    }
+    for (const planner::Effect& e : s.effects) {
+      if (fluent(e.fluent) || in_class(plan, e.value, c)) return true;
+    }
+  }
+  return false;
+}
+
 // The objects of the world, in its order, that class `c` may be: those with its restriction and
 // the properties the plan uses of it, not agents unless its restriction asks for one, that the
 // plan's separations keep apart from nothing already `chosen` they must differ from.
@@ -88,7 +109,7 @@ void bind_variables(planner::Domain& d, const planner::World& world, planner::Pl
   std::map<planner::VarId, ConstId> chosen;
   for (planner::VarId v = 0; v < n && v < plan.classes.size(); ++v) {
     const Term c = plan.classes[v];
-    if (!c.is_var() || chosen.count(c.id)) continue;
+    if (!c.is_var() || chosen.count(c.id) || !used(plan, c)) continue;
     const std::vector<ConstId> fits = candidates(d, world, plan, c, chosen, max_candidates);
     if (fits.empty()) {
       Rejection r;

@@ -38,10 +38,15 @@ TEST(SharedLoad, TwoArmsOfTenKilogramsCarryAFifteenKilogramObjectTogether) {
       << heavy->reasons();
 }
 
-TEST(BindingsReport, AFreeVariableIsBoundOnlyToObjectsOfTheKindThePlanUsesItAs) {
+TEST(BindingsReport, OnlyVariablesAStepUsesAreBoundAndOnlyToObjectsOfTheKindThePlanUsesThemAs) {
+  // The task form reads `pump-27.fastener` in a condition the plan resolved otherwise: no step
+  // uses that variable, so it is not bound (it was reported with a place and agents).
+  auto by_task = translate_shipped("examples/replace-pump", "replace-pump-27-by-task", "crew.aip", "crew-novice");
+  ASSERT_TRUE(by_task->result.accepted) << by_task->reasons();
+  for (const Binding& b : by_task->result.bindings) EXPECT_NE(b.name, "pump-27.fastener");
   for (const char* agent : {"crew-novice", "simulator"}) {
     const std::string file = std::string(agent) == "simulator" ? "simulator.aip" : "crew.aip";
-    auto t = translate_shipped("examples/replace-pump", "replace-pump-27", file, agent);
+    auto t = translate_shipped("examples/replace-pump", "replace-pump-27-by-task", file, agent);
     ASSERT_TRUE(t->result.accepted) << t->reasons();
     const planner::Domain& d = *t->domain;
     for (const Binding& b : t->result.bindings) {
