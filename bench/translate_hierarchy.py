@@ -29,7 +29,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def world(family, breadth, depth):
     holds = breadth ** depth
     lines = ['import "stdlib/objects"', 'import "agents/puma-560"', 'import "agents/dual-arm-robot"',
-             'import "agents/crew"', 'object bench : location { coordinates = (0 m, 0 m, 0 m) }']
+             'import "agents/crew"',
+             # within the PUMA-560's reach of its mount (agents/puma-560.aip)
+             'object bench : location { coordinates = (2.0 m, 0.3 m, 1.1 m) }']
     lines += [f'object w{i} : physical-object {{ location = bench   mass = 0.2 kg   grip-width = 20 mm }}'
               for i in range(holds)]
     lines.append('task hold(O? : physical-object) { take : grasp(O?)  drop : release(O?)  take [<, m] drop }')

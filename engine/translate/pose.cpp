@@ -3,6 +3,8 @@
 #include "aip/translate/pose.hpp"
 
 #include <cmath>
+#include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -74,6 +76,15 @@ std::vector<Rejection> reach_rejections(planner::Domain& d, const planner::World
     const std::optional<Point> at = v ? point_of(*v) : std::nullopt;
     return at ? std::optional<Seen>(Seen{*at, p}) : std::nullopt;
   };
+  // What the plan's steps write of each object's point or place, in plan order: one pass.
+  std::map<ConstId, std::vector<std::pair<bool, ConstId>>> written;  // (a place?, the value)
+  for (int s : model.primitives) {
+    for (const auto& [f, v] : model.of(s).effects) {
+      if (f.args.empty() || f.args[0].is_var()) continue;
+      if (f.attr == coords) written[f.args[0].id].emplace_back(false, v);
+      else if (loc && f.attr == *loc) written[f.args[0].id].emplace_back(true, v);
+    }
+  }
   auto positions = [&](ConstId o) {
     std::vector<Seen> at;
     const model::Instance* inst = d.constants.value(o).object;
@@ -85,13 +96,12 @@ std::vector<Rejection> reach_rejections(planner::Domain& d, const planner::World
         if (auto p = place_point(*l)) at.push_back(*p);
       }
     }
-    for (int s : model.primitives) {
-      for (const auto& [f, v] : model.of(s).effects) {
-        if (f.args.empty() || f.args[0].is_var() || f.args[0].id != o) continue;
-        if (f.attr == coords) {
+    if (auto it = written.find(o); it != written.end()) {
+      for (const auto& [is_place, v] : it->second) {
+        if (!is_place) {
           if (auto p = point_const(v)) at.push_back({*p, inst});
-        } else if (loc && f.attr == *loc) {
-          if (auto p = place_point(v)) at.push_back(*p);
+        } else if (auto p = place_point(v)) {
+          at.push_back(*p);
         }
       }
     }

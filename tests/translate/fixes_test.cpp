@@ -18,14 +18,8 @@ import "agents/dual-arm-robot"
 object bench : location { coordinates = (0 m, 0 m, 1 m) }
 object shelf : location { coordinates = (0.3 m, 0 m, 1 m) }
 object box : physical-object { location = bench   mass = )" + mass + R"(   grip-width = 40 mm   hands-needed = 2 }
-task shift(O? : physical-object, T? : location) {
-  take : grasp(O?)
-  carry : carry-to(O?, T?)
-  drop : release(O?)
-  take [<, m] carry   carry [<, m] drop
-}
 problem move-box { perform shift(box, shelf) }
-)";
+)" + testing::carry_task("shift");
 }
 
 TEST(SharedLoad, TwoArmsOfTenKilogramsCarryAFifteenKilogramObjectTogether) {

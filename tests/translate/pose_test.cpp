@@ -56,14 +56,8 @@ import "agents/puma-560"
 object bench : location { coordinates = (2.0 m, 0.3 m, 1.1 m) }
 object trash : location { coordinates = ()" + trash_x + R"(, 0.6 m, 1.0 m) }
 object w1 : physical-object { location = bench   coordinates = (2.0 m, 0.3 m, 1.1 m)   mass = 0.2 kg   grip-width = 20 mm }
-task throw-away(O? : physical-object, T? : location) {
-  take : grasp(O?)
-  carry : carry-to(O?, T?)
-  drop : release(O?)
-  take [<, m] carry   carry [<, m] drop
-}
 problem tidy { perform throw-away(w1, trash) }
-)";
+)" + testing::carry_task("throw-away");
 }
 
 TEST(Pose, AFixedArmThatCannotReachTheTrashBagIsRejectedWithTheDistanceNamed) {

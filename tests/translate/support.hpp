@@ -24,6 +24,15 @@ struct Translated {
   [[nodiscard]] bool says(const std::string& text) const { return reasons().find(text) != std::string::npos; }
 };
 
+/// The text of a task `name(O? : physical-object, T? : location)`: grasp O?, carry it to T? and
+/// release it, one after the other.
+inline std::string carry_task(const std::string& name) {
+  return "task " + name +
+         "(O? : physical-object, T? : location) {\n"
+         "  take : grasp(O?)\n  carry : carry-to(O?, T?)\n  drop : release(O?)\n"
+         "  take [<, m] carry   carry [<, m] drop\n}\n";
+}
+
 /// Loads `text` (which imports what it needs), plans `problem` and translates the plan for `agent`.
 inline std::unique_ptr<Translated> translate_text(const std::string& text, const std::string& problem,
                                                   const std::string& agent, const TranslateOptions& options = {}) {
