@@ -75,6 +75,7 @@ void run(planner::Domain& d, const planner::World& world, const model::Instance&
   const detail::PlanModel model = detail::model_plan(d, world, out.plan, agent, written);
   out.capacity = model.capacity;
   out.unchecked = detail::unchecked_roles(d.model, model);
+  out.pose = fixed_pose(d.model, agent);
   // A fixed agent's reach is physical too: where the objects are, not what the order does.
   for (Rejection& r : detail::reach_rejections(d, world, model, agent)) out.rejections.push_back(std::move(r));
   if (!out.rejections.empty()) return;

@@ -15,6 +15,7 @@
 
 #include "aip/planner/planner.hpp"
 #include "aip/translate/physical.hpp"
+#include "aip/translate/pose.hpp"
 
 namespace aip::translate {
 
@@ -83,6 +84,9 @@ struct AgentPlan {
   /// Checks that could not be made because the library binds no property to a role they need
   /// (`two hands at once are not checked for reach: no property plays role 'coordinates'`).
   std::vector<std::string> unchecked;
+  /// A fixed agent's mount (`fixed_pose`), for the backends: where its base is in the world's
+  /// frame, and the conversion into its own (`to_agent_frame`). Empty for a mobile agent.
+  std::optional<Pose> pose;
   planner::Plan plan;                   ///< the plan as bound for the agent
   std::vector<Binding> bindings;
   int capacity = 1;                     ///< arms that act at the same time

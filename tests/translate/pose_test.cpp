@@ -43,10 +43,14 @@ TEST(Pose, ThePumaIsMountedAndTheCrewIsNot) {
   ASSERT_TRUE(pose);
   EXPECT_DOUBLE_EQ(pose->shoulder_height, 0.66);
   EXPECT_NEAR(pose->heading, -std::numbers::pi / 2, 1e-12);
-  // Every location of the board replacement is within its reach: the procedure is accepted.
+  // Every location of the board replacement is within its reach: the procedure is accepted,
+  // and the translation carries the mount for the backends.
   EXPECT_TRUE(puma->result.accepted) << puma->reasons();
+  ASSERT_TRUE(puma->result.pose);
+  EXPECT_EQ(puma->result.pose->base, (Point{2.0, 0.55, 0.5}));
   auto crew = translate_shipped("examples/replace-pcb", "replace-board-7", "crew.aip", "crew-novice");
   EXPECT_FALSE(fixed_pose(crew->loaded->model, *crew->loaded->model.instance("crew-novice")));
+  EXPECT_FALSE(crew->result.pose);
 }
 
 // A fixed arm and a trash bag: near enough, or 1.5 m past the arm's reach.

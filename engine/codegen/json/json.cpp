@@ -86,6 +86,10 @@ nlohmann::ordered_json translation_object(const planner::Domain& d, const model:
   j["method"] = std::string(translate::to_string(r.method));
   j["accepted"] = r.accepted;
   j["arms"] = r.capacity;
+  // A fixed agent's mount, in the world's frame (metres, radians); null for a mobile agent.
+  j["mount"] = r.pose ? nlohmann::ordered_json{{"base", r.pose->base}, {"heading", r.pose->heading},
+                                               {"shoulder_height", r.pose->shoulder_height}}
+                      : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json bindings = nlohmann::ordered_json::array();
   for (const translate::Binding& b : r.bindings) {
     nlohmann::ordered_json alt = nlohmann::ordered_json::array();

@@ -110,6 +110,9 @@ class Stream {
             {"arms", r_.capacity},
             {"is", std::move(is)},
             {"roles", std::move(roles)},
+            {"mount", r_.pose ? Json{{"base", r_.pose->base}, {"heading", r_.pose->heading},
+                                     {"shoulder_height", r_.pose->shoulder_height}}
+                              : Json(nullptr)},
             {"source", position(in_.sources, agent_.where)}};
   }
 
