@@ -250,5 +250,41 @@ TEST(GeometryCheck, RandomWorldsAroundAMountedArmAreAcceptedExactlyWhenEveryPosi
   EXPECT_GT(rejected, 3);
 }
 
+// A random world for a mobile two-armed agent of random reach: unrelated turns of objects at
+// random places, which it may do two at once only within its reach of each other.
+std::string random_mobile_world(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> coord(0, 2), r(0.3, 2.5);  // at least reach-needed
+  std::string text = fmt::format(R"(import "stdlib/objects"
+import "stdlib/agents"
+agent hands-x : two-arm-robot, end-effector {{
+  payload = 5 kg   reach = {} m   force = 50 N   guarded-force = 5 N   torque = 5 Nm
+  min-grip = 1 mm   max-grip = 100 mm
+  can {{ rotate-cw, move-to }}
+}}
+)",
+                                 r(rng));
+  std::string calls;
+  for (int i = 0; i < n; ++i) {
+    text += fmt::format("object at-{0} : location {{ coordinates = ({1} m, {2} m, {3} m) }}\n"
+                        "object k-{0} : physical-object {{ location = at-{0}   mass = 0.1 kg   grip-width = 20 mm }}\n",
+                        i, coord(rng), coord(rng), coord(rng));
+    calls += fmt::format("  turn-{0} : rotate-cw(k-{0}, 90 deg)\n", i);
+  }
+  return text + "task turns() {\n" + calls + "}\nproblem turn-all { perform turns() }\n";
+}
+
+TEST(GeometryCheck, RandomWorldsForAMobileTwoArmedAgentKeepBothHandsWithinItsReach) {
+  std::mt19937 rng(1414);
+  int paired = 0;
+  for (int round = 0; round < 30; ++round) {
+    const std::string text = random_mobile_world(rng, 2 + round % 4);
+    auto t = translate_text(text, "turn-all", "hands-x");
+    ASSERT_TRUE(t->result.accepted) << text << t->reasons();  // one at a time always works
+    EXPECT_EQ(Checker(*t).run(), "") << text;
+    for (const auto& stage : t->result.stages) paired += stage.size() > 1 ? 1 : 0;
+  }
+  EXPECT_GT(paired, 5);  // the agent did use both hands where it could
+}
+
 }  // namespace
 }  // namespace aip::translate
