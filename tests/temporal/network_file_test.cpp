@@ -335,6 +335,53 @@ TEST(NetworkFileDiagnostics, TooManyNodes) {
   EXPECT_EQ(named->file.networks.at(0).network.size(), 3U);
 }
 
+TEST(NetworkFileDiagnostics, AHeaderThatWrapsTheNodeCountIsRefused) {
+  // 2^64 - 1 as the largest index: its count does not fit in 64 bits and must not wrap to 0.
+  auto r = read("18446744073709551615 #n\n0 1 ( < )\n5 7 ( > )\n.\n");
+  expect_one(*r, DiagId::net_too_many_nodes, 1, 1);
+  EXPECT_NE(r->diags.diagnostics()[0].message.find("18446744073709551616 nodes"), std::string::npos) << r->listing();
+  EXPECT_TRUE(r->file.networks.empty());
+}
+
+TEST(NetworkFileDiagnostics, ALongHeaderReportsItsNodeCountExactly) {
+  // 19 and 25 digits: the count is the largest index plus one, however long the number.
+  auto r = read("1000000000000000000\n.\n");
+  expect_one(*r, DiagId::net_too_many_nodes, 1, 1);
+  EXPECT_NE(r->diags.diagnostics()[0].message.find("1000000000000000001 nodes"), std::string::npos) << r->listing();
+  auto longer = read("9999999999999999999999999\n.\n");
+  expect_one(*longer, DiagId::net_too_many_nodes, 1, 1);
+  EXPECT_NE(longer->diags.diagnostics()[0].message.find("10000000000000000000000000 nodes"), std::string::npos)
+      << longer->listing();
+  auto zeros = read("000000000000000000000003\n0 3 ( < )\n.\n");
+  EXPECT_FALSE(zeros->diags.has_errors()) << zeros->listing();
+  ASSERT_EQ(zeros->file.networks.size(), 1U);
+  EXPECT_EQ(zeros->file.networks[0].network.size(), 4U);
+}
+
+TEST(NetworkFileDiagnostics, AVerdictIsNotReadAsANetwork) {
+  // `aipc temporal close` prints `inconsistent` for a network without a closure: read back, the
+  // word must not become a one-node network that is consistent.
+  auto named = read("a [<] b\n.\ninconsistent\n");
+  expect_one(*named, DiagId::net_verdict_not_network, 3, 1);
+  auto gqr = read("1\n0 1 ( < )\n.\nunknown\n");
+  expect_one(*gqr, DiagId::net_verdict_not_network, 4, 1);
+  auto alone = read("consistent\n");
+  expect_one(*alone, DiagId::net_verdict_not_network, 1, 1);
+}
+
+TEST(NetworkFile, NodesNamedLikeVerdictsRoundTrip) {
+  Network net;
+  net.add_node("inconsistent");
+  net.add_node("unknown");
+  net.add_node("a");
+  std::ostringstream out;
+  write_named(out, net);
+  auto r = read(out.str());
+  EXPECT_TRUE(r->diags.diagnostics().empty()) << out.str() << r->listing();
+  ASSERT_EQ(r->file.networks.size(), 1U);
+  expect_same_by_name(r->file.networks[0].network, net);
+}
+
 TEST(NetworkFileDiagnostics, ARefusedGqrHeaderSkipsItsNetwork) {
   // One error for the header; the constraint lines of the refused network are not headers.
   ReadLimits limits;

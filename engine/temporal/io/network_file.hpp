@@ -49,6 +49,10 @@ struct ReadLimits {
 [[nodiscard]] std::optional<Relation> read_relation(const diag::SourceManager& sources, diag::FileId file,
                                                     diag::DiagnosticEngine& diags);
 
+/// True for the words the temporal commands print in place of a network (`consistent`,
+/// `inconsistent`, `unknown`); a line holding only one of them is refused by the readers.
+[[nodiscard]] bool is_verdict_word(std::string_view word);
+
 /// Writes a network in GQR format: `MAXINDEX #name`, each non-universal pair i < j, then `.`.
 void write_gqr(std::ostream& out, const Network& net, std::string_view name);
 /// Writes a network in named notation: nodes without constraints on their own line, each

@@ -41,6 +41,27 @@ std::optional<std::string_view> suggest(std::string_view word) {
   return std::nullopt;
 }
 
+// The count of nodes a GQR header declares, its largest index plus one, in decimal digits: the
+// header may be any number of digits, so the sum is done on the text and never overflows.
+std::string decimal_successor(std::string_view digits) {
+  std::string n(digits.substr(std::min(digits.find_first_not_of('0'), digits.size())));
+  std::size_t i = n.size();
+  while (i > 0 && n[i - 1] == '9') n[--i] = '0';
+  if (i == 0) n.insert(n.begin(), '1');
+  else ++n[i - 1];
+  return n;
+}
+
+// A line holding only `consistent`, `inconsistent` or `unknown`: what the temporal commands print
+// instead of a network, which must not read back as a one-node network (the writer spells a node
+// of that name `inconsistent [=] inconsistent`).
+bool is_lone_verdict(std::string_view line, std::uint32_t start, const Token& first) {
+  if (first.kind != Token::Kind::word || !is_verdict_word(first.text)) return false;
+  io::LineLexer lex(line, start);
+  lex.next();
+  return lex.peek().kind == Token::Kind::end;
+}
+
 // A node name: a word that starts like an identifier, or an integer (a network read from GQR
 // has nodes named 0 … n-1, and converting it to named notation must keep them).
 bool is_name(const Token& t) {
@@ -64,6 +85,10 @@ class Reader {
       io::LineLexer lex(content, start);
       Token first = lex.peek();
       if (first.kind == Token::Kind::end) {
+        continue;
+      }
+      if (is_lone_verdict(content, start, first)) {
+        diags_.report(DiagId::net_verdict_not_network, range(first), first.text);
         continue;
       }
       if (!decided) {
@@ -122,9 +147,9 @@ class Reader {
       std::uint64_t max_index = 0;
       auto [p, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), max_index);
       (void)p;
-      if (ec != std::errc() || max_index + 1 > limits_.max_nodes) {
-        diags_.report(DiagId::net_too_many_nodes, range(t), t.text.size() > 18 ? std::string(t.text) : std::to_string(max_index + 1),
-                      limits_.max_nodes);
+      // Compared as an index, not as index + 1: 2^64 - 1 would wrap the count to 0.
+      if (ec != std::errc() || max_index >= limits_.max_nodes) {
+        diags_.report(DiagId::net_too_many_nodes, range(t), decimal_successor(t.text), limits_.max_nodes);
         skipping_ = true;  // its constraint lines are not headers: skip them up to its '.'
         return;
       }
@@ -167,8 +192,9 @@ class Reader {
     std::uint64_t v = 0;
     auto [p, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
     (void)p;
-    std::size_t max = current().network.size() - 1;
-    if (ec != std::errc() || v > max) {
+    std::size_t size = current().network.size();
+    std::size_t max = size == 0 ? 0 : size - 1;
+    if (ec != std::errc() || v >= size) {
       diags_.report(DiagId::net_index_too_large, range(t), t.text, max)
           .note(DiagId::note_network_starts_here, current().where);
       return std::nullopt;

@@ -24,9 +24,13 @@ bool is_integer(std::string_view name) {
 
 }  // namespace
 
+bool is_verdict_word(std::string_view word) {
+  return word == "consistent" || word == "inconsistent" || word == "unknown";
+}
+
 // Constraints first, then the nodes in none. A lone integer on a file's first line would make it
-// read as GQR, so an unconstrained node with a numeric name is written `3 [=] 3`, which adds the
-// node and constrains nothing.
+// read as GQR, and a lone verdict word is refused as an answer, so an unconstrained node with a
+// numeric or verdict name is written `3 [=] 3`, which adds the node and constrains nothing.
 void write_named(std::ostream& out, const Network& net) {
   std::vector<bool> related(net.size(), false);
   for (NodeId i = 0; i < net.size(); ++i) {
@@ -39,7 +43,7 @@ void write_named(std::ostream& out, const Network& net) {
   for (NodeId i = 0; i < net.size(); ++i) {
     if (related[i]) continue;
     const std::string& name = net.node(i).name;
-    if (is_integer(name)) out << name << " [=] " << name << '\n';
+    if (is_integer(name) || is_verdict_word(name)) out << name << " [=] " << name << '\n';
     else out << name << '\n';
   }
   out << ".\n";
