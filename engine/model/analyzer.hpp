@@ -100,6 +100,9 @@ class Analyzer {
   Typed type_operand(const ast::Operand& v, ScopeContext& ctx, const Type& hint = {});
   /// Reports the unit of `q`, which is no unit, with the units of what `expected` measures.
   void report_unknown_unit(const ast::Quantity& q, const Type& expected);
+  /// False (after reporting at `q`) for a value that is infinite, or a negative magnitude (mass,
+  /// length, force, torque, time) unless it is the coordinate of a position.
+  bool check_number(const ast::Quantity& q, const Quantity& value, bool signed_coordinate);
   Typed type_root(const ast::PathRoot& root, ScopeContext& ctx);
   bool refers_within(const Typed& operand, const Type& expected) const;
   std::optional<Condition> analyse_condition(const ast::Condition& c, ScopeContext& ctx, bool effect);

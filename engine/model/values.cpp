@@ -1,6 +1,7 @@
 // Types, values and conditions: what an operand denotes and whether a comparison makes sense.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 #include "aip/grammar/dump.hpp"
@@ -104,6 +105,29 @@ std::optional<Quantity> quantity_of(const ast::Quantity& q) {
   return Quantity{v * u->to_si, u->dimension};
 }
 
+// A mass, size, reach, force or duration below zero describes no object or agent; coordinates
+// (positions) and angles (a turn either way) are signed.
+bool is_magnitude(Dimension d) { return d != Dimension::none && d != Dimension::angle; }
+
+}  // namespace
+
+// Infinity (`1e999`, or `1e308 km` once in metres) or a negative magnitude is reported at the
+// quantity; the value is not used.
+bool Analyzer::check_number(const ast::Quantity& q, const Quantity& value, bool signed_coordinate) {
+  if (!std::isfinite(value.si)) {
+    diags_.report(diag::DiagId::sema_not_finite, range(q), describe(ast::Operand(q)));
+    return false;
+  }
+  if (!signed_coordinate && value.si < 0 && is_magnitude(value.dimension)) {
+    diags_.report(diag::DiagId::sema_negative_quantity, range(q), with_article(std::string(to_string(value.dimension))),
+                  describe(ast::Operand(q)));
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
 }  // namespace
 
 std::optional<Type> Analyzer::resolve_type(const ast::TypeRef& t) {
@@ -201,6 +225,7 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
                   (type.kind == Type::Kind::number && value->dimension == Dimension::none) ||
                   (type.kind == Type::Kind::quantity && value->dimension == type.dimension);
       if (!fits) return mismatch(q);
+      if (!a.check_number(q, *value, false)) return std::nullopt;
       out.kind = Value::Kind::quantity;
       out.quantity = *value;
       out.where = a.range(q);
@@ -257,6 +282,7 @@ std::optional<Value> Analyzer::convert(const ast::Operand& v, const Type& type) 
           a.diags_.report(diag::DiagId::sema_type_mismatch, a.range(*q), "a length", describe(ast::Operand(*q)));
           return std::nullopt;
         }
+        if (!a.check_number(*q, *value, true)) return std::nullopt;
         out.position.push_back(*value);
       }
       return out;

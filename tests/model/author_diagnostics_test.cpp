@@ -2,6 +2,7 @@
 // unit is reported without losing its object, one error per root cause, variables used once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,6 +18,38 @@ namespace {
 namespace fs = std::filesystem;
 using diag::DiagId;
 using testing::Analysed;
+
+// --- impossible numbers -------------------------------------------------------------------------------
+
+TEST(ImpossibleNumbers, NonFiniteValuesAreErrorsAtTheirPosition) {
+  // 1e999 is infinity as a double, and so is 1e308 km once in metres: neither is a value.
+  Analysed a(
+      "characteristic c { mass : mass  at : position  n : number  far : length }\n"
+      "object o : c { mass = 1e999 kg  at = (-1e999 m, 0 m, 0 m)  n = 1e400  far = 1e308 km }\n");
+  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_not_finite", "sema_not_finite", "sema_not_finite",
+                                                "sema_not_finite"}))
+      << a.messages();
+  EXPECT_EQ(a.text(a.diags.diagnostics()[0].range), "1e999 kg");
+  EXPECT_EQ(a.text(a.diags.diagnostics()[1].range), "-1e999 m");
+  EXPECT_EQ(a.text(a.diags.diagnostics()[2].range), "1e400");
+  EXPECT_EQ(a.text(a.diags.diagnostics()[3].range), "1e308 km");
+}
+
+TEST(ImpossibleNumbers, NegativeMagnitudesAreErrorsButCoordinatesAndAnglesMayBeNegative) {
+  Analysed a(
+      "characteristic c { mass : mass  size : length  push : force  turn : torque  at : position  tilt : angle }\n"
+      "object o : c { mass = -2 kg  size = -1 cm  push = -3 N  turn = -1 Nm  at = (-1 m, -2 m, 0 m)  tilt = -5 deg }\n"
+      "characteristic holder { payload : mass = -5 kg }\n");
+  EXPECT_EQ(a.ids(), (std::vector<std::string>{"sema_negative_quantity", "sema_negative_quantity",
+                                                "sema_negative_quantity", "sema_negative_quantity",
+                                                "sema_negative_quantity"}))
+      << a.messages();
+  std::vector<std::string> at;
+  for (const diag::Diagnostic& d : a.diags.diagnostics()) at.emplace_back(a.text(d.range));
+  std::sort(at.begin(), at.end());
+  EXPECT_EQ(at, (std::vector<std::string>{"-1 Nm", "-1 cm", "-2 kg", "-3 N", "-5 kg"}));
+  EXPECT_NE(a.messages().find("a mass cannot be negative, found '-2 kg'"), std::string::npos) << a.messages();
+}
 
 // --- unknown units ------------------------------------------------------------------------------------
 

@@ -210,7 +210,7 @@ TEST(SemaValues, UnitsAreConvertedToSi) {
   Analysed a(std::string(thing) +
              "object o : thing { mass = 2.5 kg  depth = 5 cm  angle = 90 deg  time = 1 min  force = 2 kN\n"
              "  torque = 3 Nm  where = (40 cm, 1 m, 1200 mm)  sizes = {1 km, 250 mm} }\n"
-             "object p : thing { mass = 400 g  angle = 2 rad  time = 20 ms  depth = -3e-1 m }\n");
+             "object p : thing { mass = 400 g  angle = -2 rad  time = 20 ms  depth = 3e-1 m  where = (-3e-1 m, 0 m, 0 m) }\n");
   EXPECT_EQ(a.messages(), "");
   EXPECT_EQ(a.value("o", "mass").quantity, (Quantity{2.5, Dimension::mass}));
   EXPECT_DOUBLE_EQ(a.value("o", "depth").quantity.si, 0.05);
@@ -230,9 +230,11 @@ TEST(SemaValues, UnitsAreConvertedToSi) {
   EXPECT_DOUBLE_EQ(a.value("o", "sizes").items[0].quantity.si, 1000);
   EXPECT_DOUBLE_EQ(a.value("o", "sizes").items[1].quantity.si, 0.25);
   EXPECT_DOUBLE_EQ(a.value("p", "mass").quantity.si, 0.4);
-  EXPECT_DOUBLE_EQ(a.value("p", "angle").quantity.si, 2);
+  EXPECT_DOUBLE_EQ(a.value("p", "angle").quantity.si, -2);  // signed: a turn either way
   EXPECT_DOUBLE_EQ(a.value("p", "time").quantity.si, 0.02);
-  EXPECT_DOUBLE_EQ(a.value("p", "depth").quantity.si, -0.3);
+  EXPECT_DOUBLE_EQ(a.value("p", "depth").quantity.si, 0.3);
+  // A signed exponent and a negative coordinate; a negative depth is an error (ImpossibleNumbers).
+  EXPECT_DOUBLE_EQ(a.value("p", "where").position[0].si, -0.3);
 }
 
 TEST(SemaValues, UnknownPropertyIsSuggested) {
