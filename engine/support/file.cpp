@@ -1,4 +1,4 @@
-// Bounded file reading and atomic file writing (POSIX).
+// Bounded file reading, and where the .aip libraries are.
 #include "aip/support/file.hpp"
 
 #include <cerrno>
@@ -53,45 +53,6 @@ std::optional<diag::FileId> load_file(diag::SourceManager& sources, diag::Diagno
     return std::nullopt;
   }
   return sources.add(std::move(name), std::move(text));
-}
-
-std::optional<std::string> write_file_atomically(const std::string& path, std::string_view contents) {
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) return std::string("cannot create a temporary file in '") + dir.string() + "': " + std::strerror(errno);
-  auto fail = [&](const char* what) {
-    std::string reason = std::string(what) + ": " + std::strerror(errno);
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    return reason;
-  };
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail("cannot write");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) return fail("cannot flush");
-  mode_t mask = ::umask(0);  // mkstemp creates 0600; give the file the mode a new file would have
-  ::umask(mask);
-  if (::fchmod(fd, 0666 & ~mask) != 0) return fail("cannot set permissions");
-  if (::close(fd) != 0) {
-    std::string reason = std::string("cannot close: ") + std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    return reason;
-  }
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
-    std::string reason = std::string("cannot rename into place: ") + std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    return reason;
-  }
-  return std::nullopt;
 }
 
 std::string data_root() {

@@ -1,4 +1,4 @@
-// Files in and out: bounded reading into the source manager, atomic writing.
+// Files in: bounded reading into the source manager; where aip's .aip libraries are.
 #pragma once
 
 #include <cstddef>
@@ -14,11 +14,6 @@ namespace aip::support {
 /// `input_too_large` (the file is larger than `max_bytes`) and returns nullopt.
 std::optional<diag::FileId> load_file(diag::SourceManager& sources, diag::DiagnosticEngine& diags,
                                       const std::string& path, std::size_t max_bytes);
-
-/// Writes `contents` to `path` so that readers see either the old file or the whole new one:
-/// a temporary file in the same directory, flushed, then renamed over `path`. On failure
-/// nothing is left behind and the reason is returned.
-std::optional<std::string> write_file_atomically(const std::string& path, std::string_view contents);
 
 /// The folder holding aip's .aip libraries (`stdlib/`, `agents/`): `../share/aip` beside the
 /// running executable when that exists (an installed program); else the folder the library was

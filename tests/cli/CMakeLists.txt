@@ -85,6 +85,12 @@ add_test(NAME aipc.speak
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/speak.cmake)
 set_tests_properties(aipc.speak PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
+# Interrupted during --speak: no temporary file left, the espeak-ng child stopped (a stand-in).
+add_test(NAME aipc.interrupted_speak
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_speak.sh $<TARGET_FILE:aipc> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupted_speak)
+set_tests_properties(aipc.interrupted_speak PROPERTIES LABELS cli TIMEOUT 60)
+
 # The commands of the tutorial and of the backends page print what the pages show.
 add_test(NAME docs.tutorial
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aipc> -DDOC=${PROJECT_SOURCE_DIR}/docs/tutorial.md

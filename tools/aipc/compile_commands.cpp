@@ -8,7 +8,7 @@
 
 #include "aip/codegen/codegen.hpp"
 #include "aip/codegen/english/english.hpp"
-#include "aip/support/file.hpp"
+#include "aip/support/output.hpp"
 #include "speak.hpp"
 #include "translate_commands.hpp"
 
@@ -35,6 +35,7 @@ std::string artifact_path(const std::string& output, const codegen::Plugin& p, c
 
 int compile(Driver& d, const CompileArgs& args) {
   pipeline::Compilation c(d.pipeline_options());
+  d.reads(c);
   // The target and its options first: a typo there should not wait for the planner.
   const codegen::Plugin* target = c.target(args.target);
   std::optional<codegen::OptionValues> options = target ? c.target_options(*target, args.options) : std::nullopt;
@@ -65,23 +66,23 @@ int compile(Driver& d, const CompileArgs& args) {
     d.flush_diagnostics(c);
     return static_cast<int>(Exit::usage);
   }
-  for (const codegen::Artifact& a : out.artifacts) {
-    const std::string path = artifact_path(d.options.output, *target, a);
-    if (auto err = support::write_file_atomically(path, a.content)) {
-      d.diags.report(diag::DiagId::cannot_write, {}, path, *err);
-      d.flush_diagnostics(c);
-      return static_cast<int>(Exit::cannot_create);
-    }
-  }
   if (!args.speak.empty()) {
-    if (auto err = speak_to_wav(codegen::speakable(out.text), args.speak)) {
+    if (auto err = speak_to_wav(codegen::speakable(out.text), args.speak, d.inputs())) {
       if (err->missing) d.diags.report(diag::DiagId::speak_no_espeak, {});
       else d.diags.report(diag::DiagId::speak_failed, {}, args.speak, err->message);
       d.flush_diagnostics(c);
       return static_cast<int>(err->missing ? Exit::unavailable : Exit::cannot_create);
     }
   }
-  const bool written = d.emit(out.text);
+  // The page and its side files (the simulator's command stream) are one output: all or none.
+  bool written = false;
+  if (out.artifacts.empty()) {
+    written = d.emit(out.text);
+  } else {
+    std::vector<support::OutputFile> files{{d.options.output, out.text}};
+    for (const codegen::Artifact& a : out.artifacts) files.push_back({artifact_path(d.options.output, *target, a), a.content});
+    written = d.emit_files(files);
+  }
   d.flush_diagnostics(c);
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }

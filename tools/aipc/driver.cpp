@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "aip/support/file.hpp"
+#include "aip/support/output.hpp"
 
 namespace aip::cli {
 
@@ -78,11 +79,25 @@ bool Driver::emit(const std::string& text) {
     std::cout.flush();
     return static_cast<bool>(std::cout);
   }
-  if (auto err = support::write_file_atomically(options.output, text)) {
-    diags.report(diag::DiagId::cannot_write, {}, options.output, *err);
+  return emit_files({{options.output, text}});
+}
+
+bool Driver::emit_files(const std::vector<support::OutputFile>& files) {
+  if (auto failure = support::write_files_atomically(files, inputs())) {
+    diags.report(diag::DiagId::cannot_write, {}, failure->path, failure->reason);
     return false;
   }
   return true;
+}
+
+std::vector<std::string> Driver::inputs() const {
+  std::vector<std::string> out;
+  auto add = [&out](const diag::SourceManager& m) {
+    for (diag::FileId id = 0; id < m.size(); ++id) out.push_back(m.file(id).path());
+  };
+  add(sources);
+  for (const pipeline::Compilation* c : compilations_) add(c->sources());
+  return out;
 }
 
 }  // namespace aip::cli

@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "aip/diag/diagnostic.hpp"
 #include "aip/diag/render.hpp"
 #include "aip/model/sema.hpp"
 #include "aip/pipeline/compilation.hpp"
+#include "aip/support/output.hpp"
 #include "aip/temporal/search.hpp"
 
 namespace aip::cli {
@@ -65,14 +67,23 @@ class Driver {
   /// Options of a compilation: those of analysis, and the planner's limits.
   [[nodiscard]] pipeline::Options pipeline_options() const;
   /// Writes a command's output to -o FILE (atomically) or standard output. False on failure
-  /// (reported as a diagnostic).
+  /// (reported as a diagnostic). -o naming one of the inputs is refused.
   bool emit(const std::string& text);
+  /// Writes the files of one output all or none (support::write_files_atomically), refusing any
+  /// that is an input; false on failure (reported).
+  bool emit_files(const std::vector<support::OutputFile>& files);
+  /// Counts the files of `c` among the inputs an output must not replace (the files it read and
+  /// imported); `c` must outlive the writes.
+  void reads(const pipeline::Compilation& c) { compilations_.push_back(&c); }
+  /// The paths of every file read so far.
+  [[nodiscard]] std::vector<std::string> inputs() const;
   /// The exit code for a run whose inputs loaded: data_error if any error was reported.
   [[nodiscard]] bool failed_to_load() const { return load_failed_; }
 
  private:
   void print(const diag::SourceManager& from, diag::DiagnosticEngine& engine);
 
+  std::vector<const pipeline::Compilation*> compilations_;
   bool load_failed_ = false;
   std::size_t printed_errors_ = 0;
 };

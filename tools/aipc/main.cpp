@@ -1,19 +1,45 @@
 // aipc: the aip compiler. Parses the command line, runs one command, maps results to exit codes.
+#include <csignal>
 #include <iostream>
+
+#include <signal.h>
 
 #include <CLI/CLI.hpp>
 
+#include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "compile_commands.hpp"
 #include "driver.hpp"
 #include "language_commands.hpp"
 #include "pddl_commands.hpp"
+#include "speak.hpp"
 #include "plan_commands.hpp"
 #include "temporal_commands.hpp"
 #include "translate_commands.hpp"
 
+namespace {
+
+// SIGINT, SIGTERM, SIGHUP: no temporary file and no espeak-ng child outlives aipc; then the
+// signal's own ending, so that the caller sees how aipc stopped.
+extern "C" void on_fatal_signal(int signal) {
+  aip::support::remove_temporary_files();
+  aip::cli::stop_speaking();
+  ::signal(signal, SIG_DFL);
+  ::raise(signal);
+}
+
+void clean_up_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_fatal_signal;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using aip::cli::Exit;
+  clean_up_on_signals();
   aip::cli::Driver driver;
   int exit_code = static_cast<int>(Exit::ok);
 

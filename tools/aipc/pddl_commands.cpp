@@ -134,6 +134,7 @@ struct AipProblem {
 std::variant<AipProblem, int> load_aip(Driver& d, const PddlArgs& args) {
   AipProblem a;
   a.c = std::make_unique<pipeline::Compilation>(d.pipeline_options());
+  d.reads(*a.c);
   if (!a.c->load(args.files)) {
     d.flush_diagnostics(*a.c);
     return static_cast<int>(a.c->unreadable() ? Exit::no_input : Exit::data_error);
@@ -165,13 +166,9 @@ int export_pddl(Driver& d, const PddlArgs& args) {
   const std::filesystem::path dir(d.options.output);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  for (const auto& [name, text] : {std::pair{"domain.pddl", &e.domain}, std::pair{"problem.pddl", &e.problem}}) {
-    const std::string path = (dir / name).string();
-    if (auto err = support::write_file_atomically(path, *text)) {
-      d.diags.report(diag::DiagId::cannot_write, {}, path, *err);
-      d.flush_diagnostics(*a.c);
-      return static_cast<int>(Exit::cannot_create);
-    }
+  if (!d.emit_files({{(dir / "domain.pddl").string(), e.domain}, {(dir / "problem.pddl").string(), e.problem}})) {
+    d.flush_diagnostics(*a.c);
+    return static_cast<int>(Exit::cannot_create);
   }
   fmt::print("wrote {}/domain.pddl ({} actions) and {}/problem.pddl for '{}'\n", dir.string(), e.actions.size(),
              dir.string(), a.problem->name);

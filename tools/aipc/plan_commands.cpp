@@ -190,6 +190,7 @@ namespace {
 
 int plan(Driver& d, const PlanArgs& args) {
   pipeline::Compilation c(d.pipeline_options());
+  d.reads(c);
   const pipeline::Planned* planned = nullptr;
   if (int code = plan_problem(d, c, args.files, {}, args.problem, planned); code >= 0) return code;
   const planner::Domain& domain = c.domain();

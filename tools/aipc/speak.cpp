@@ -4,9 +4,11 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,14 +16,52 @@
 
 #include <fmt/format.h>
 
+#include "aip/support/output.hpp"
+
 extern char** environ;
 
 namespace aip::cli {
 
-std::optional<SpeakError> speak_to_wav(const std::string& words, const std::string& path) {
-  const std::string temporary = fmt::format("{}.tmp{}", path, ::getpid());
+namespace {
+
+std::atomic<pid_t> speaking{0};  // the espeak-ng child while it runs, for stop_speaking
+
+// Forgets the temporary file when the run is over, whichever way.
+struct Forget {
+  int slot;
+  ~Forget() { support::forget_temporary_file(slot); }
+};
+
+}  // namespace
+
+void stop_speaking() noexcept {
+  if (pid_t child = speaking.load(); child > 0 && ::kill(child, SIGTERM) == 0) {
+    while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {  // gone before aipc is
+    }
+  }
+}
+
+std::optional<SpeakError> speak_to_wav(const std::string& words, const std::string& path,
+                                       const std::vector<std::string>& inputs) {
+  // The WAV goes where any output goes (a regular file, its mode kept), through a temporary
+  // file with an unpredictable name that a signal handler removes.
+  std::string reason;
+  std::optional<std::string> target = support::output_target(path, inputs, reason);
+  if (!target) return SpeakError{false, reason};
+  struct stat before {};
+  const bool existed = ::stat(target->c_str(), &before) == 0;
+  std::string temporary;
+  int slot = -1;
+  int fd = support::open_temporary_beside(*target, existed ? (before.st_mode & 0777) : 0666, temporary, slot, reason);
+  if (fd < 0) return SpeakError{false, reason};
+  Forget forget{slot};
+  ::close(fd);
   int in[2];
-  if (::pipe(in) != 0) return SpeakError{false, std::strerror(errno)};
+  if (::pipe(in) != 0) {
+    SpeakError e{false, std::strerror(errno)};
+    ::unlink(temporary.c_str());
+    return e;
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
@@ -37,9 +77,11 @@ std::optional<SpeakError> speak_to_wav(const std::string& words, const std::stri
   ::close(in[0]);
   if (spawned != 0) {
     ::close(in[1]);
+    ::unlink(temporary.c_str());
     if (spawned == ENOENT) return SpeakError{true, {}};
     return SpeakError{false, std::strerror(spawned)};
   }
+  speaking.store(child);
   // The words, then end of input. A child that stops reading early is reported by its status.
   struct sigaction ignore {}, old {};
   ignore.sa_handler = SIG_IGN;
@@ -56,6 +98,7 @@ std::optional<SpeakError> speak_to_wav(const std::string& words, const std::stri
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
+  speaking.store(0);
   std::error_code ec;
   // posix_spawnp finds no program only through the child's exit 127 on some C libraries.
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
@@ -66,7 +109,8 @@ std::optional<SpeakError> speak_to_wav(const std::string& words, const std::stri
     std::filesystem::remove(temporary, ec);
     return SpeakError{false, WIFEXITED(status) ? fmt::format("it exited with status {}", WEXITSTATUS(status)) : "it was killed"};
   }
-  std::filesystem::rename(temporary, path, ec);
+  if (existed) ::chmod(temporary.c_str(), before.st_mode & 07777);
+  std::filesystem::rename(temporary, *target, ec);
   if (ec) {
     std::filesystem::remove(temporary, ec);
     return SpeakError{false, ec.message()};

@@ -114,6 +114,7 @@ std::string translation_document(pipeline::Compilation& c, const pipeline::Trans
 
 int translate_command(Driver& d, const TranslateArgs& args) {
   pipeline::Compilation c(d.pipeline_options());
+  d.reads(c);
   const pipeline::Translation* t = nullptr;
   const int code = translate_problem(d, c, args, t);
   if (!t) {
@@ -140,6 +141,7 @@ int translate_command(Driver& d, const TranslateArgs& args) {
 // shipped ones: a table of verdicts.
 int agents_command(Driver& d, const TranslateArgs& args) {
   pipeline::Compilation c(d.pipeline_options());
+  d.reads(c);
   const pipeline::Planned* planned = nullptr;
   if (int code = plan_problem(d, c, args.files, pipeline::AgentNeed::any(), args.problem, planned); code >= 0) return code;
   const model::Problem& problem = *planned->problem;

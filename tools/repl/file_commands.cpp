@@ -5,6 +5,7 @@
 
 #include "aip/model/sema.hpp"
 #include "aip/support/file.hpp"
+#include "aip/support/output.hpp"
 #include "aip/temporal/dot.hpp"
 #include "aip/temporal/io/network_file.hpp"
 #include "commands.hpp"
@@ -43,7 +44,9 @@ std::optional<diag::FileId> read_file(Session& s, const Word& path) {
 bool write_file(Session& s, const Word& path, const std::function<void(std::ostream&)>& write) {
   std::ostringstream text;
   write(text);
-  if (std::optional<std::string> failure = support::write_file_atomically(path.text, text.str())) {
+  std::vector<std::string> inputs;
+  for (diag::FileId id = 0; id < s.sources().manager().size(); ++id) inputs.push_back(s.sources().manager().file(id).path());
+  if (std::optional<std::string> failure = support::write_file_atomically(path.text, text.str(), inputs)) {
     s.report(diag::DiagId::cannot_write, path.range, path.text, *failure);
     return false;
   }

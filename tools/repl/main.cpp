@@ -1,20 +1,39 @@
 // aip-repl: assert Allen relations between tasks, ask what they imply and why. Interactive on a
 // terminal (line editing, history, completion); a plain script reader when piped.
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "aip/support/file.hpp"
+#include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "line_editor.hpp"
 #include "session.hpp"
 
 namespace {
+
+// SIGTERM and SIGHUP (and SIGINT when no terminal reads it): the temporary file of a `save` or
+// `dot` in progress is removed, then the signal ends the program as it would have.
+extern "C" void on_fatal_signal(int signal) {
+  aip::support::remove_temporary_files();
+  ::signal(signal, SIG_DFL);
+  ::raise(signal);
+}
+
+void clean_up_on_signals(bool interactive) {
+  struct sigaction action {};
+  action.sa_handler = on_fatal_signal;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+  if (!interactive) ::sigaction(SIGINT, &action, nullptr);
+}
 
 struct Flags {
   std::uint64_t max_nodes = aip::temporal::SearchLimits{}.max_nodes;
@@ -77,6 +96,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   bool interactive = isatty(STDIN_FILENO) != 0;
+  clean_up_on_signals(interactive);
   aip::repl::SessionOptions options;
   options.limits.max_nodes = flags.max_nodes;
   options.limits.timeout = std::chrono::milliseconds(std::llround(flags.timeout_seconds * 1000.0));
