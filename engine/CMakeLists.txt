@@ -34,6 +34,7 @@ add_library(aip
   diag/diagnostic.cpp
   diag/render.cpp
   support/file.cpp
+  support/option_values.cpp
   support/output.cpp
   support/suggest.cpp
   model/units.cpp

@@ -85,6 +85,12 @@ add_test(NAME aipc.speak
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/speak.cmake)
 set_tests_properties(aipc.speak PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
+# Every documented exit code of aipc and aip-repl, each from a run that must give it.
+add_test(NAME cli.exit_codes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:aipc> $<TARGET_FILE:aip-repl> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
+set_tests_properties(cli.exit_codes PROPERTIES LABELS cli TIMEOUT 120)
+
 # Interrupted during --speak: no temporary file left, the espeak-ng child stopped (a stand-in).
 add_test(NAME aipc.interrupted_speak
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_speak.sh $<TARGET_FILE:aipc> ${PROJECT_SOURCE_DIR}

@@ -1,6 +1,9 @@
 // Shared plumbing of the aipc commands.
 #include "driver.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include <unistd.h>
@@ -27,6 +30,11 @@ void Driver::flush_diagnostics(pipeline::Compilation& c) {
 
 void Driver::print(const diag::SourceManager& from, diag::DiagnosticEngine& engine) {
   engine.sort_by_location();
+  // An input that could not be read is exit 66, whoever read it: the driver, the analyser (a
+  // file named or imported) or a compilation.
+  for (const diag::Diagnostic& d : engine.diagnostics()) {
+    if (d.id == diag::DiagId::cannot_open || d.id == diag::DiagId::input_too_large) load_failed_ = true;
+  }
   if (options.diagnostics == "json") {
     if (!engine.diagnostics().empty()) std::cerr << diag::render_json(from, engine.diagnostics());
   } else {
@@ -41,7 +49,7 @@ void Driver::print(const diag::SourceManager& from, diag::DiagnosticEngine& engi
 }
 
 std::chrono::milliseconds Driver::timeout() const {
-  return std::chrono::milliseconds(static_cast<std::int64_t>(options.timeout_seconds * 1000));
+  return std::chrono::milliseconds(std::llround(options.timeout_seconds * 1000));  // validated: finite, <= 1e9
 }
 
 temporal::SearchLimits Driver::search_limits() const {
@@ -75,9 +83,13 @@ pipeline::Options Driver::pipeline_options() const {
 
 bool Driver::emit(const std::string& text) {
   if (options.output.empty() || options.output == "-") {
+    errno = 0;
     std::cout << text;
     std::cout.flush();
-    return static_cast<bool>(std::cout);
+    if (std::cout) return true;
+    diags.report(diag::DiagId::cannot_write, {}, "<stdout>", errno != 0 ? std::strerror(errno) : "write error");
+    std::cout.clear();
+    return false;
   }
   return emit_files({{options.output, text}});
 }

@@ -77,7 +77,9 @@ class Driver {
   void reads(const pipeline::Compilation& c) { compilations_.push_back(&c); }
   /// The paths of every file read so far.
   [[nodiscard]] std::vector<std::string> inputs() const;
-  /// The exit code for a run whose inputs loaded: data_error if any error was reported.
+  /// True once an input could not be read or was too large (cannot_open, input_too_large),
+  /// loaded by the driver or printed (flush_diagnostics) from the analyser or a compilation: such a
+  /// run exits 66, not 65.
   [[nodiscard]] bool failed_to_load() const { return load_failed_; }
 
  private:

@@ -1,11 +1,16 @@
 // aipc: the aip compiler. Parses the command line, runs one command, maps results to exit codes.
 #include <csignal>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <type_traits>
 #include <iostream>
 
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
 
+#include "aip/support/option_values.hpp"
 #include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "compile_commands.hpp"
@@ -53,9 +58,31 @@ int main(int argc, char** argv) {
   app.add_option("--color", o.color, "colour diagnostics: auto, always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("-o,--output", o.output, "write the result to FILE (atomically) instead of standard output");
-  app.add_option("--max-nodes", o.max_search_nodes, "search-node limit of each request (default: 10000000 for temporal searches, 20000 plan refinements)");
-  app.add_option("--timeout", o.timeout_seconds, "time limit of each request in seconds (default: none)")
-      ->check(CLI::NonNegativeNumber);
+  // Limits are read strictly (support/option_values.hpp): -5, 2^64, nan or 0.0005 is an error
+  // naming the option, not a wrapped count or a limit that silently means none.
+  auto count = [&app](const char* name, auto& target, std::uint64_t min, std::uint64_t max, const char* help) {
+    return app.add_option_function<std::string>(
+        name,
+        [&target, name, min, max](const std::string& text) {
+          std::string error;
+          std::optional<std::uint64_t> v = aip::support::parse_count(text, min, max, error);
+          if (!v) throw CLI::ValidationError(name, error);
+          target = static_cast<std::remove_reference_t<decltype(target)>>(*v);
+        },
+        help);
+  };
+  constexpr std::uint64_t most = std::numeric_limits<std::int64_t>::max();
+  count("--max-nodes", o.max_search_nodes, 1, most,
+        "search-node limit of each request, at least 1 (default: 10000000 for temporal searches, 20000 plan refinements)");
+  app.add_option_function<std::string>(
+      "--timeout",
+      [&o](const std::string& text) {
+        std::string error;
+        std::optional<std::chrono::milliseconds> t = aip::support::parse_timeout(text, error);
+        if (!t) throw CLI::ValidationError("--timeout", error);
+        o.timeout_seconds = static_cast<double>(t->count()) / 1000.0;
+      },
+      "time limit of each request in seconds, at least 0.001; 0: none (the default)");
   app.add_option_function<std::string>(
          "--restarts",
          [&o](const std::string& r) {
@@ -65,16 +92,17 @@ int main(int argc, char** argv) {
          },
          "how the temporal consistency search restarts: none, geometric or luby (default geometric)")
       ->check(CLI::IsMember({"none", "geometric", "luby"}));
-  app.add_option("--restart-cutoff", o.strategy.cutoff, "backtracks before the first restart, or the Luby unit (default 10)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--seed", o.strategy.seed, "seed of the random tie-breaking after a restart (default 1)");
+  count("--restart-cutoff", o.strategy.cutoff, 1, std::numeric_limits<std::uint32_t>::max(),
+        "backtracks before the first restart, or the Luby unit (default 10)");
+  count("--seed", o.strategy.seed, 0, std::numeric_limits<decltype(o.strategy.seed)>::max(),
+        "seed of the random tie-breaking after a restart (default 1)");
   app.add_flag_callback("--no-nogoods", [&o] { o.strategy.nogoods = false; }, "restart without recording nogoods");
-  app.add_option("--max-input-bytes", o.max_input_bytes, "largest input file read (default 64 MiB)");
-  app.add_option("--max-network-nodes", o.max_network_nodes, "largest temporal network read (default 4096 nodes)");
-  app.add_option("--max-files", o.max_files, "most .aip files one run loads, imports included (default 1000)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-ancestors", o.max_ancestors, "most ancestors one characteristic may have (default 1000)")
-      ->check(CLI::PositiveNumber);
+  count("--max-input-bytes", o.max_input_bytes, 1, std::numeric_limits<std::uint32_t>::max(),
+        "largest input file read (default 64 MiB; at most 4 GiB - 1, the reach of a source position)");
+  count("--max-network-nodes", o.max_network_nodes, 1, 1U << 20U,
+        "largest temporal network read, at most 1048576 (default 4096 nodes)");
+  count("--max-files", o.max_files, 1, most, "most .aip files one run loads, imports included (default 1000)");
+  count("--max-ancestors", o.max_ancestors, 1, most, "most ancestors one characteristic may have (default 1000)");
   app.add_option("-I,--include", o.include_dirs, "add DIR to the folders searched for imports (repeatable)")
       ->type_name("DIR")
       ->allow_extra_args(false);

@@ -169,7 +169,7 @@ int plan_problem(Driver& d, pipeline::Compilation& c, const std::vector<std::str
                  const std::string& problem_name, const pipeline::Planned*& out) {
   if (!c.load(files, need)) {
     d.flush_diagnostics(c);
-    return static_cast<int>(Exit::data_error);
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
   }
   const model::Problem* problem = c.problem(problem_name);
   if (!problem) {

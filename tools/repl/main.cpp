@@ -4,14 +4,21 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <type_traits>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "aip/support/file.hpp"
+#include "aip/support/option_values.hpp"
 #include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "line_editor.hpp"
@@ -35,9 +42,13 @@ void clean_up_on_signals(bool interactive) {
   if (!interactive) ::sigaction(SIGINT, &action, nullptr);
 }
 
+// Exit statuses besides 0 (no command failed) and 1 (some command reported an error); docs/repl.md.
+constexpr int exit_usage = 64;         // EX_USAGE: a bad command line
+constexpr int exit_cannot_write = 73;  // EX_CANTCREAT: standard output could not be written
+
 struct Flags {
   std::uint64_t max_nodes = aip::temporal::SearchLimits{}.max_nodes;
-  double timeout_seconds = 0;
+  std::chrono::milliseconds timeout{0};
   std::size_t max_input_bytes = aip::repl::SessionOptions{}.max_input_bytes;
   std::size_t max_network_nodes = aip::repl::SessionOptions{}.max_network_nodes;
   bool no_history = false;
@@ -79,27 +90,52 @@ int main(int argc, char** argv) {
                "aip-repl"};
   app.footer("Inside, 'help' lists the commands. See docs/repl.md.");
   Flags flags;
-  app.add_option("--max-nodes", flags.max_nodes, "search nodes a consistency search may try before it answers unknown")
-      ->capture_default_str();
-  app.add_option("--timeout", flags.timeout_seconds, "seconds a search may take before it answers unknown (0: none)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--max-input-bytes", flags.max_input_bytes, "larger files are not loaded")->capture_default_str();
-  app.add_option("--max-network-nodes", flags.max_network_nodes, "networks with more nodes are not loaded")
-      ->capture_default_str();
+  // Limits are read strictly, as aipc reads them (support/option_values.hpp).
+  auto count = [&app](const char* name, auto& target, std::uint64_t max, const char* help) {
+    return app.add_option_function<std::string>(
+        name,
+        [&target, name, max](const std::string& text) {
+          std::string error;
+          std::optional<std::uint64_t> v = aip::support::parse_count(text, 1, max, error);
+          if (!v) throw CLI::ValidationError(name, error);
+          target = static_cast<std::remove_reference_t<decltype(target)>>(*v);
+        },
+        help + fmt::format(" (default {})", target));
+  };
+  count("--max-nodes", flags.max_nodes, std::numeric_limits<std::int64_t>::max(),
+        "search nodes a consistency search may try before it answers unknown");
+  app.add_option_function<std::string>(
+      "--timeout",
+      [&flags](const std::string& text) {
+        std::string error;
+        std::optional<std::chrono::milliseconds> t = aip::support::parse_timeout(text, error);
+        if (!t) throw CLI::ValidationError("--timeout", error);
+        flags.timeout = *t;
+      },
+      "seconds a search may take before it answers unknown, at least 0.001 (default 0: none)");
+  count("--max-input-bytes", flags.max_input_bytes, std::numeric_limits<std::uint32_t>::max(),
+        "larger files are not loaded");
+  count("--max-network-nodes", flags.max_network_nodes, 1U << 20U, "networks with more nodes are not loaded");
   app.add_flag("--no-history", flags.no_history, "do not read or write ~/.aip_history");
   std::vector<std::string> include_dirs;
   app.add_option("-I,--include", include_dirs, "add DIR to the folders searched for imports of .aip files")
       ->type_name("DIR")
       ->allow_extra_args(false);
   app.set_version_flag("--version", std::string("aip-repl ") + aip::version);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // CLI11's own codes (104, 105, 109, ...) are not documented ones
+    std::cerr << "aip-repl: error: " << e.what() << "\nRun 'aip-repl --help' for usage.\n";
+    return exit_usage;
+  }
 
   bool interactive = isatty(STDIN_FILENO) != 0;
   clean_up_on_signals(interactive);
   aip::repl::SessionOptions options;
   options.limits.max_nodes = flags.max_nodes;
-  options.limits.timeout = std::chrono::milliseconds(std::llround(flags.timeout_seconds * 1000.0));
+  options.limits.timeout = flags.timeout;
   options.max_input_bytes = flags.max_input_bytes;
   options.max_network_nodes = flags.max_network_nodes;
   options.include_dirs = include_dirs;
@@ -107,5 +143,14 @@ int main(int argc, char** argv) {
   options.style.positions = !interactive;
   options.style.color = interactive && isatty(STDERR_FILENO) != 0 && std::getenv("NO_COLOR") == nullptr;
   aip::repl::Session session(options, std::cout, std::cerr);
-  return interactive ? run_interactive(session, flags) : run_script(session);
+  int status = interactive ? run_interactive(session, flags) : run_script(session);
+  // Answers that could not be written are a failed session, not a quiet exit 0.
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "aip-repl: error: cannot write standard output: " << (errno != 0 ? std::strerror(errno) : "write error")
+              << '\n';
+    return exit_cannot_write;
+  }
+  return status;
 }

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Every exit code of docs/cli.md's table (aipc) and docs/repl.md (aip-repl), each from a run that
+# must give it. 70 (internal error) has no input that reaches it on purpose and is not run.
+#   exit_codes.sh AIPC AIP-REPL SOURCE WORK
+set -u
+aipc=$1 repl=$2 source=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work/nowhere"
+cases=$source/tests/cli/aipc
+failed=0
+expect() {  # expect CODE DESCRIPTION COMMAND... (standard input from /dev/null unless redirected)
+  local code=$1 what=$2
+  shift 2
+  "$@" > "$work/out" 2> "$work/err" < /dev/null
+  local got=$?
+  if [ "$got" -ne "$code" ]; then
+    echo "exit $got, expected $code: $what"
+    sed 's/^/  | /' "$work/err" | head -5
+    failed=1
+  fi
+  # A failure says why on standard error (2 and 1 print their answer or reason too).
+  if [ "$code" -ge 64 ] && ! grep -q 'error' "$work/err"; then
+    echo "exit $got without an error message: $what"
+    failed=1
+  fi
+}
+full() { "$@" > /dev/full; }
+
+cd "$cases" || exit 1
+expect 0 "decided answers" "$aipc" temporal check paper.net
+expect 1 "no plan" "$aipc" plan plan_none.aip
+expect 1 "agent rejected" "$aipc" -I "$source" compile "$source/examples/replace-pump.aip" --target english \
+  --problem replace-pump-27-by-task --agent puma-560
+expect 2 "a search limit" "$aipc" --max-nodes 1 temporal check needs_search.csp
+expect 2 "a planner limit" "$aipc" -I "$source" --max-nodes 10 plan "$source/examples/replace-pcb.aip" --problem replace-board-7
+expect 64 "unknown command" "$aipc" frobnicate
+expect 64 "bad option value" "$aipc" --max-nodes -5 temporal check paper.net
+expect 64 "timeout below the resolution" "$aipc" --timeout 0.0005 temporal check paper.net
+expect 64 "malformed compose argument" "$aipc" temporal compose '[q]' '[s]'
+expect 65 "a network with errors" "$aipc" temporal check errors.net
+expect 65 "an .aip file with errors" "$aipc" check sema_arity.aip
+for command in "check" "dump" "dump --ast" "plan" "explain" "translate --agent puma-560" "agents" \
+               "compile --agent puma-560 --target json" "pddl export"; do
+  # shellcheck disable=SC2086
+  expect 66 "missing .aip: $command" "$aipc" -o "$work/x" $command "$work/missing.aip"
+  # shellcheck disable=SC2086
+  expect 66 "oversized .aip: $command" "$aipc" -o "$work/x" --max-input-bytes 10 $command plan_none.aip
+done
+expect 66 "missing network file" "$aipc" temporal check "$work/missing.net"
+expect 66 "unreadable: a directory" "$aipc" check "$work/nowhere"
+expect 66 "missing PDDL file" "$aipc" pddl solve "$work/missing.pddl" "$work/missing.pddl"
+expect 69 "--speak without espeak-ng" env PATH="$work/nowhere" "$aipc" -I "$source" compile \
+  "$source/examples/replace-pcb.aip" --problem replace-board-7 --agent crew-novice --target english --speak "$work/s.wav"
+expect 73 "output folder missing" "$aipc" -o "$work/nowhere/no/out.net" temporal close paper.net
+expect 73 "output is a device" "$aipc" -o /dev/null temporal close paper.net
+expect 73 "standard output full" full "$aipc" temporal check paper.net
+
+expect 0 "a session without errors" "$repl" --no-history
+expect 1 "a command failed" sh -c "echo 'a [q] b' | '$repl' --no-history"
+expect 64 "bad option" "$repl" --bogus
+expect 64 "bad option value" "$repl" --max-nodes 0
+expect 73 "standard output full" sh -c "echo help | '$repl' --no-history > /dev/full"
+exit $failed
