@@ -33,6 +33,7 @@ add_library(aip
   diag/source.cpp
   diag/diagnostic.cpp
   diag/render.cpp
+  diag/visible.cpp
   support/file.cpp
   support/option_values.cpp
   support/output.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 
+#include "aip/diag/visible.hpp"
 #include "aip/grammar/rules.hpp"
 #include "aip/grammar/tokens.hpp"
 
@@ -62,27 +63,6 @@ std::optional<ast::Unparsed> declared_name(const char* start, const char* p, con
   decl.name.begin = static_cast<std::uint32_t>(q - start);
   decl.name.end = static_cast<std::uint32_t>(q - start + static_cast<std::ptrdiff_t>(n));
   return decl;
-}
-
-// The offset of the first byte that does not start or continue a valid UTF-8 sequence.
-std::optional<std::uint32_t> invalid_utf8(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    auto c = static_cast<unsigned char>(text[i]);
-    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (n == 0 || (n == 2 && c < 0xC2) || i + n > text.size()) return static_cast<std::uint32_t>(i);
-    for (std::size_t k = 1; k < n; ++k)
-      if ((static_cast<unsigned char>(text[i + k]) & 0xC0U) != 0x80U) return static_cast<std::uint32_t>(i);
-    if (n == 3) {
-      unsigned cp = ((c & 0x0FU) << 12) | ((static_cast<unsigned char>(text[i + 1]) & 0x3FU) << 6);
-      if (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF)) return static_cast<std::uint32_t>(i);
-    }
-    if (n == 4) {
-      unsigned cp = ((c & 0x07U) << 18) | ((static_cast<unsigned char>(text[i + 1]) & 0x3FU) << 12);
-      if (cp < 0x10000 || cp > 0x10FFFF) return static_cast<std::uint32_t>(i);
-    }
-    i += n;
-  }
-  return std::nullopt;
 }
 
 // A '"' that opens a string without its closing quote on the same line.
@@ -152,7 +132,7 @@ ast::File parse_file(const diag::SourceManager& sources, diag::FileId file, diag
   };
 
   ast::File out;
-  if (auto bad = invalid_utf8(text)) {  // .aip source is UTF-8; anything else is refused whole
+  if (auto bad = diag::first_invalid_utf8(text)) {  // .aip source is UTF-8; anything else is refused whole
     diags.report(diag::DiagId::not_utf8, diag::SourceRange{file, *bad, *bad + 1},
                  static_cast<unsigned>(static_cast<unsigned char>(text[*bad])));
     return out;

@@ -1,7 +1,11 @@
 // Text and JSON rendering of diagnostics.
 #include "aip/diag/render.hpp"
 
+#include <utility>
+
 #include <fmt/format.h>
+
+#include "aip/diag/visible.hpp"
 
 namespace aip::diag {
 
@@ -16,22 +20,29 @@ const char* colour_of(Severity s) {
   return "";
 }
 
-// The caret line: spaces (tabs kept, so it aligns) up to the range, '^' then '~' to its end.
+// The caret line under the visible line: spaces (tabs kept, so it aligns; a character shown by
+// name as wide as its name) up to the range, '^' then '~' to its end.
 std::string caret_line(std::string_view line, std::uint32_t from, std::uint32_t to) {
   std::string out;
   std::uint32_t col = 0;
-  for (std::size_t i = 0; i < line.size() && col < from; ++i) {
-    auto c = static_cast<unsigned char>(line[i]);
-    if ((c & 0xC0U) == 0x80U) continue;
-    out += c == '\t' ? '\t' : ' ';
-    ++col;
+  bool caret = false;
+  for (std::size_t i = 0; i < line.size() && col < to; ++col) {
+    Utf8Char c = utf8_char_at(line, i);
+    i += c.length;
+    std::uint32_t width = visible_width(c);
+    if (col < from) {
+      out.append(width, c.code == '\t' && c.valid ? '\t' : ' ');
+      continue;
+    }
+    out += caret ? '~' : '^';
+    caret = true;
+    out.append(width - 1, '~');
   }
-  while (col < from) {
-    out += ' ';
-    ++col;
+  for (; col < to; ++col) {  // past the end of the line (a missing token there)
+    if (col < from) out += ' ';
+    else out += std::exchange(caret, true) ? '~' : '^';
   }
-  out += '^';
-  for (std::uint32_t c = from + 1; c < to; ++c) out += '~';
+  if (!caret) out += '^';
   return out;
 }
 
@@ -41,8 +52,8 @@ void render_one(std::ostream& out, const SourceManager& sources, Severity severi
   const char* reset = style.color ? "\x1b[0m" : "";
   const char* sev = style.color ? colour_of(severity) : "";
   if (!range.valid() || range.file >= sources.size()) {
-    out << bold << style.program << ": " << reset << sev << to_string(severity) << ": " << reset << bold << message
-        << reset << '\n';
+    out << bold << style.program << ": " << reset << sev << to_string(severity) << ": " << reset << bold
+        << visible(message) << reset << '\n';
     return;
   }
   const SourceFile& f = sources.file(range.file);
@@ -50,13 +61,13 @@ void render_one(std::ostream& out, const SourceManager& sources, Severity severi
   LineCol e = f.position(range.end > range.begin ? range.end : range.begin + 1);
   std::optional<std::string> name = style.position_name ? style.position_name(range.file, b) : std::nullopt;
   out << bold;
-  if (!name) out << f.path() << ':' << b.line << ':' << b.column << ": ";
-  else if (!name->empty()) out << *name << ": ";
-  out << reset << sev << to_string(severity) << ": " << reset << bold << message << reset << '\n';
+  if (!name) out << visible(f.path()) << ':' << b.line << ':' << b.column << ": ";
+  else if (!name->empty()) out << visible(*name) << ": ";
+  out << reset << sev << to_string(severity) << ": " << reset << bold << visible(message) << reset << '\n';
   std::string_view line = f.line_text(b.line);
   std::uint32_t to = e.line == b.line ? e.column - 1 : utf8_columns(line) + 1;
   if (to <= b.column - 1) to = b.column;
-  out << line << '\n';
+  out << visible(line) << '\n';
   out << (style.color ? "\x1b[1;32m" : "") << caret_line(line, b.column - 1, to) << reset << '\n';
 }
 
@@ -71,20 +82,28 @@ void json_position(std::string& out, const SourceManager& sources, SourceRange r
 
 }  // namespace
 
+// Valid JSON for any bytes: controls (DEL and C1 too) as \\u escapes, a byte that is not UTF-8
+// as U+FFFD, so that neither a terminal showing the JSON nor its parser sees raw input.
 std::string json_escape(std::string_view s) {
   std::string out;
   out.reserve(s.size());
-  for (char ch : s) {
-    auto c = static_cast<unsigned char>(ch);
-    switch (c) {
+  for (std::size_t i = 0; i < s.size();) {
+    Utf8Char c = utf8_char_at(s, i);
+    std::string_view bytes = s.substr(i, c.length);
+    i += c.length;
+    if (!c.valid) {
+      out += "\\ufffd";
+      continue;
+    }
+    switch (c.code) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
       case '\n': out += "\\n"; break;
       case '\t': out += "\\t"; break;
       case '\r': out += "\\r"; break;
       default:
-        if (c < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += ch;
+        if (c.code < 0x20 || (c.code >= 0x7F && c.code <= 0x9F)) out += fmt::format("\\u{:04x}", static_cast<unsigned>(c.code));
+        else out += bytes;
     }
   }
   return out;

@@ -59,7 +59,8 @@ void Session::assert_line(diag::FileId file, const std::string& line) {
   Shielded shielded = shield_integer_names(line, words);
   diag::FileId scratch_id = scratch.add(sources_.session_name(), shielded.text);
   diag::DiagnosticEngine diags;
-  temporal::NetworkFile parsed = temporal::read_networks(scratch, scratch_id, diags);
+  // The line was checked for UTF-8 (Session::execute); the shielding bytes are not UTF-8.
+  temporal::NetworkFile parsed = temporal::read_networks(scratch, scratch_id, diags, {.require_utf8 = false});
 
   // The ranges point into the scratch copy; the session line has the same bytes.
   std::vector<diag::Diagnostic> found = diags.diagnostics();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "aip/diag/visible.hpp"
 #include "aip/support/suggest.hpp"
 #include "commands.hpp"
 
@@ -73,6 +74,16 @@ Session::Session(SessionOptions opts, std::ostream& out, std::ostream& err)
 bool Session::execute(std::string line) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   diag::FileId file = sources_.add_line(line);
+  if (auto nul = line.find('\0'); nul != std::string::npos) {  // it would end up inside a node name
+    auto at = static_cast<std::uint32_t>(nul);
+    reporter_.report(diag::DiagId::repl_nul_character, diag::SourceRange{file, at, at + 1});
+    return !ended_;
+  }
+  if (auto bad = diag::first_invalid_utf8(line)) {
+    reporter_.report(diag::DiagId::repl_not_utf8, diag::SourceRange{file, *bad, *bad + 1},
+                     static_cast<unsigned>(static_cast<unsigned char>(line[*bad])));
+    return !ended_;
+  }
   std::vector<Word> words = split_words(line, file);
   if (words.empty()) return !ended_;
   switch (classify(words, *this)) {

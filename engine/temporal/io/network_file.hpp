@@ -36,6 +36,10 @@ struct NetworkFile {
 
 struct ReadLimits {
   std::size_t max_nodes = 4096;  ///< per network; a dense network of n nodes takes 2·n² bytes
+  /// A file that is not UTF-8 is refused at the first bad byte (node names reach outputs and
+  /// JSON). False only for a caller that checked the text itself and then marked it with
+  /// non-UTF-8 bytes of its own (the REPL's assertions).
+  bool require_utf8 = true;
 };
 
 /// Parses every network of a file (the format is recognised from its first significant line: a

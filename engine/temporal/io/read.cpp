@@ -5,6 +5,7 @@
 #include <charconv>
 #include <optional>
 
+#include "aip/diag/visible.hpp"
 #include "aip/support/suggest.hpp"
 #include "aip/temporal/io/lexer.hpp"
 #include "aip/temporal/io/network_file.hpp"
@@ -78,6 +79,10 @@ class Reader {
 
   NetworkFile read() {
     const std::string& text = file_.text();
+    if (auto bad = limits_.require_utf8 ? diag::first_invalid_utf8(text) : std::nullopt) {  // names end up in outputs and JSON: refused whole
+      diags_.report(DiagId::net_not_utf8, range(*bad, *bad + 1), static_cast<unsigned>(static_cast<unsigned char>(text[*bad])));
+      return std::move(out_);
+    }
     bool decided = false;
     for (std::uint32_t line = 1; line <= file_.line_count() && !diags_.saturated(); ++line) {
       std::uint32_t start = file_.line_start(line);
