@@ -34,8 +34,27 @@ std::string_view to_string(Verdict v) {
 SearchBudget::SearchBudget(const SearchLimits& limits)
     : nodes_left_(limits.max_nodes),
       deadline_(std::chrono::steady_clock::now() + limits.timeout),
+      last_look_(std::chrono::steady_clock::now()),
       timed_(limits.timeout.count() > 0),
+      timeout_(limits.timeout),
+      cancel_(limits.cancel),
       strategy_(limits.strategy) {}
+
+// Reading the clock costs about as much as a node of a small network, but a node of a large one
+// costs milliseconds: a fixed stride of 16 nodes overran a deadline sixfold. So the stride adapts:
+// it doubles (up to 16) while the nodes between two looks took under 1/100 of the time limit in
+// all, and falls back to 1 as soon as they took more, so the overrun stays below about 1/50 of it.
+bool SearchBudget::out_of_time() {
+  if (--until_look_ > 0) return false;
+  auto now = std::chrono::steady_clock::now();
+  if (now >= deadline_) return true;
+  auto spent = now - last_look_;
+  last_look_ = now;
+  if (spent * 100 < timeout_ && stride_ < 16) stride_ *= 2;
+  else if (spent * 100 >= timeout_) stride_ = 1;
+  until_look_ = stride_;
+  return false;
+}
 
 bool SearchBudget::spend() {
   if (!exhausted_.empty()) return false;
@@ -44,9 +63,11 @@ bool SearchBudget::spend() {
     return false;
   }
   --nodes_left_;
-  // Reading the clock costs about as much as a node of a small network: look every 16 nodes
-  // (on large networks a node costs milliseconds, so a coarser look would overrun the limit).
-  if (timed_ && (nodes_left_ & 0xFU) == 0 && std::chrono::steady_clock::now() >= deadline_) {
+  if (cancel_ && cancel_->load(std::memory_order_relaxed)) {
+    exhausted_ = "interrupted";
+    return false;
+  }
+  if (timed_ && out_of_time()) {
     exhausted_ = "time limit reached";
     return false;
   }

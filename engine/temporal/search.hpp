@@ -2,6 +2,7 @@
 // consistency as forward checking (Nebel 1997), bounded by search nodes and time.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -41,6 +42,9 @@ struct SearchLimits {
   std::uint64_t max_nodes;            ///< search nodes (label choices tried)
   std::chrono::milliseconds timeout;  ///< wall-clock budget; 0 means none
   SearchStrategy strategy;
+  /// Where set, a flag another thread or a signal handler raises to stop the search: it is read
+  /// where the clock is, and the answer is `unknown` ("interrupted"). Must outlive the search.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class Verdict : std::uint8_t { consistent, inconsistent, unknown };
@@ -73,9 +77,16 @@ class SearchBudget {
   [[nodiscard]] const std::string& exhausted() const { return exhausted_; }
 
  private:
+  bool out_of_time();
+
   std::uint64_t nodes_left_;
   std::chrono::steady_clock::time_point deadline_;
+  std::chrono::steady_clock::time_point last_look_;
+  std::uint32_t stride_ = 1;    ///< nodes between two looks at the clock, adapted to their cost
+  std::uint32_t until_look_ = 1;
   bool timed_;
+  std::chrono::milliseconds timeout_;
+  const std::atomic<bool>* cancel_;
   SearchStrategy strategy_;
   std::string exhausted_;
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <optional>
 #include <random>
@@ -422,6 +423,22 @@ TEST(Search, NodeLimitGivesUnknownOnANetworkThatNeedsSplitting) {
   }
   EXPECT_EQ(decide_consistency(net).verdict, Verdict::consistent);
   EXPECT_EQ(find_scenario(net).verdict, Verdict::consistent);
+}
+
+TEST(Search, ARaisedCancelFlagStopsTheSearchWithUnknown) {
+  // The REPL's Ctrl-C: a flag read where the clock is; the answer says it was interrupted.
+  Network net(4);
+  for (NodeId i = 0; i < 4; ++i)
+    for (NodeId j = i + 1; j < 4; ++j) net.set(i, j, Relation(Base::before) | Base::after);
+  std::atomic<bool> cancel{true};
+  SearchLimits limits;
+  limits.cancel = &cancel;
+  SearchResult r = decide_consistency(net, limits);
+  EXPECT_EQ(r.verdict, Verdict::unknown);
+  EXPECT_EQ(r.limit_reached, "interrupted");
+  EXPECT_EQ(minimal_network(net, limits).limit_reached, "interrupted");
+  cancel = false;
+  EXPECT_EQ(decide_consistency(net, limits).verdict, Verdict::consistent);
 }
 
 TEST(Search, SmallBudgetsAnswerUnknownOrTheTruth) {

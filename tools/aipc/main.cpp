@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "aip/support/option_values.hpp"
+#include "../cli_numbers.hpp"
 #include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "compile_commands.hpp"
@@ -61,27 +61,13 @@ int main(int argc, char** argv) {
   // Limits are read strictly (support/option_values.hpp): -5, 2^64, nan or 0.0005 is an error
   // naming the option, not a wrapped count or a limit that silently means none.
   auto count = [&app](const char* name, auto& target, std::uint64_t min, std::uint64_t max, const char* help) {
-    return app.add_option_function<std::string>(
-        name,
-        [&target, name, min, max](const std::string& text) {
-          std::string error;
-          std::optional<std::uint64_t> v = aip::support::parse_count(text, min, max, error);
-          if (!v) throw CLI::ValidationError(name, error);
-          target = static_cast<std::remove_reference_t<decltype(target)>>(*v);
-        },
-        help);
+    return aip::tools::add_count_option(app, name, target, min, max, help);
   };
   constexpr std::uint64_t most = std::numeric_limits<std::int64_t>::max();
   count("--max-nodes", o.max_search_nodes, 1, most,
         "search-node limit of each request, at least 1 (default: 10000000 for temporal searches, 20000 plan refinements)");
-  app.add_option_function<std::string>(
-      "--timeout",
-      [&o](const std::string& text) {
-        std::string error;
-        std::optional<std::chrono::milliseconds> t = aip::support::parse_timeout(text, error);
-        if (!t) throw CLI::ValidationError("--timeout", error);
-        o.timeout_seconds = static_cast<double>(t->count()) / 1000.0;
-      },
+  aip::tools::add_timeout_option(
+      app, "--timeout", [&o](std::chrono::milliseconds t) { o.timeout_seconds = static_cast<double>(t.count()) / 1000.0; },
       "time limit of each request in seconds, at least 0.001; 0: none (the default)");
   app.add_option_function<std::string>(
          "--restarts",

@@ -71,6 +71,13 @@ void print_stats(const temporal::SearchStats& s) {
 
 enum class Question { check, close, solve, minimal };
 
+// A verdict on its line; `unknown` names the limit that stopped the search in a comment, which
+// the readers skip (so the line is still refused as an answer, not read as a network).
+std::string verdict_line(Verdict v, const std::string& limit) {
+  if (v == Verdict::unknown && !limit.empty()) return fmt::format("unknown # {}\n", limit);
+  return fmt::format("{}\n", to_string(v));
+}
+
 int answer(Driver& d, const TemporalArgs& args, Question q) {
   auto files = read_all(d, args.files);
   d.flush_diagnostics();
@@ -88,7 +95,7 @@ int answer(Driver& d, const TemporalArgs& args, Question q) {
           auto r = temporal::decide_consistency(pn.network, d.search_limits());
           v = r.verdict;
           stats = r.stats;
-          out << to_string(v) << '\n';
+          out << verdict_line(v, r.limit_reached);
           break;
         }
         case Question::close: {
@@ -103,7 +110,7 @@ int answer(Driver& d, const TemporalArgs& args, Question q) {
           v = r.verdict;
           stats = r.stats;
           if (v == Verdict::consistent) write_network(out, fmt_out, r.network, pn.name);
-          else out << to_string(v) << '\n';
+          else out << verdict_line(v, r.limit_reached);
           break;
         }
         case Question::minimal: {
@@ -111,7 +118,7 @@ int answer(Driver& d, const TemporalArgs& args, Question q) {
           v = r.verdict;
           stats = r.stats;
           if (v == Verdict::consistent) write_network(out, fmt_out, r.network, pn.name);
-          else out << to_string(v) << '\n';
+          else out << verdict_line(v, r.limit_reached);
           break;
         }
       }

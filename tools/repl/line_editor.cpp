@@ -5,6 +5,7 @@
 #include <editline/readline.h>
 #include <signal.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -22,7 +23,12 @@ std::size_t next_candidate = 0;       // NOLINT
 std::string last_line;                // NOLINT: the newest history entry, not repeated
 volatile std::sig_atomic_t interrupted = 0;  // NOLINT: set by Ctrl-C
 
-void on_interrupt(int /*signal*/) { interrupted = 1; }
+std::atomic<bool> stop_command{false};      // NOLINT: set by Ctrl-C, read by the searches
+
+void on_interrupt(int /*signal*/) {
+  interrupted = 1;
+  stop_command.store(true, std::memory_order_relaxed);
+}
 
 char* next_match(const char* /*text*/, int state) {
   if (state == 0) next_candidate = 0;
@@ -72,9 +78,12 @@ LineEditor::~LineEditor() {
   completer = nullptr;
 }
 
+const std::atomic<bool>& LineEditor::interrupt_flag() { return stop_command; }
+
 std::optional<std::string> LineEditor::read(const std::string& prompt) {
   for (;;) {
     interrupted = 0;
+    stop_command.store(false, std::memory_order_relaxed);  // a Ctrl-C from now on is for the next command
     char* raw = readline(prompt.c_str());
     if (raw != nullptr || !interrupted) {
       return finish(raw);

@@ -2,6 +2,7 @@
 // history and tab completion.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ class LineEditor {
   /// The next line without its terminator, or nullopt at end of input (Ctrl-D). Ctrl-C drops
   /// the line being typed and prompts again.
   std::optional<std::string> read(const std::string& prompt);
+  /// Raised by Ctrl-C while a command runs (cleared at each prompt): the session's search limits
+  /// point at it, so a search stops with `unknown` ("interrupted") and the session goes on.
+  static const std::atomic<bool>& interrupt_flag();
 
  private:
   std::optional<std::string> finish(char* raw);

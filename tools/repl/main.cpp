@@ -18,7 +18,7 @@
 #include <string>
 
 #include "aip/support/file.hpp"
-#include "aip/support/option_values.hpp"
+#include "../cli_numbers.hpp"
 #include "aip/support/output.hpp"
 #include "aip/version.hpp"
 #include "line_editor.hpp"
@@ -92,26 +92,12 @@ int main(int argc, char** argv) {
   Flags flags;
   // Limits are read strictly, as aipc reads them (support/option_values.hpp).
   auto count = [&app](const char* name, auto& target, std::uint64_t max, const char* help) {
-    return app.add_option_function<std::string>(
-        name,
-        [&target, name, max](const std::string& text) {
-          std::string error;
-          std::optional<std::uint64_t> v = aip::support::parse_count(text, 1, max, error);
-          if (!v) throw CLI::ValidationError(name, error);
-          target = static_cast<std::remove_reference_t<decltype(target)>>(*v);
-        },
-        help + fmt::format(" (default {})", target));
+    return aip::tools::add_count_option(app, name, target, 1, max, help + fmt::format(" (default {})", target));
   };
   count("--max-nodes", flags.max_nodes, std::numeric_limits<std::int64_t>::max(),
         "search nodes a consistency search may try before it answers unknown");
-  app.add_option_function<std::string>(
-      "--timeout",
-      [&flags](const std::string& text) {
-        std::string error;
-        std::optional<std::chrono::milliseconds> t = aip::support::parse_timeout(text, error);
-        if (!t) throw CLI::ValidationError("--timeout", error);
-        flags.timeout = *t;
-      },
+  aip::tools::add_timeout_option(
+      app, "--timeout", [&flags](std::chrono::milliseconds t) { flags.timeout = t; },
       "seconds a search may take before it answers unknown, at least 0.001 (default 0: none)");
   count("--max-input-bytes", flags.max_input_bytes, std::numeric_limits<std::uint32_t>::max(),
         "larger files are not loaded");
@@ -136,6 +122,7 @@ int main(int argc, char** argv) {
   aip::repl::SessionOptions options;
   options.limits.max_nodes = flags.max_nodes;
   options.limits.timeout = flags.timeout;
+  if (interactive) options.limits.cancel = &aip::repl::LineEditor::interrupt_flag();  // Ctrl-C stops a command
   options.max_input_bytes = flags.max_input_bytes;
   options.max_network_nodes = flags.max_network_nodes;
   options.include_dirs = include_dirs;
