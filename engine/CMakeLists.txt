@@ -33,7 +33,10 @@ add_library(aip
   diag/source.cpp
   diag/diagnostic.cpp
   diag/render.cpp
+  diag/visible.cpp
   support/file.cpp
+  support/option_values.cpp
+  support/output.cpp
   support/suggest.cpp
   model/units.cpp
   model/model.cpp

@@ -169,7 +169,7 @@ int plan_problem(Driver& d, pipeline::Compilation& c, const std::vector<std::str
                  const std::string& problem_name, const pipeline::Planned*& out) {
   if (!c.load(files, need)) {
     d.flush_diagnostics(c);
-    return static_cast<int>(Exit::data_error);
+    return static_cast<int>(d.failed_to_load() ? Exit::no_input : Exit::data_error);
   }
   const model::Problem* problem = c.problem(problem_name);
   if (!problem) {
@@ -193,6 +193,7 @@ int plan(Driver& d, const PlanArgs& args) {
   planner::PlanTrace trace(std::cerr);
   if (args.trace) options.planner_observer = &trace;
   pipeline::Compilation c(options);
+  d.reads(c);
   const pipeline::Planned* planned = nullptr;
   if (int code = plan_problem(d, c, args.files, {}, args.problem, planned); code >= 0) return code;
   const planner::Domain& domain = c.domain();

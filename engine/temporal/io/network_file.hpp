@@ -36,6 +36,10 @@ struct NetworkFile {
 
 struct ReadLimits {
   std::size_t max_nodes = 4096;  ///< per network; a dense network of n nodes takes 2·n² bytes
+  /// A file that is not UTF-8 is refused at the first bad byte (node names reach outputs and
+  /// JSON). False only for a caller that checked the text itself and then marked it with
+  /// non-UTF-8 bytes of its own (the REPL's assertions).
+  bool require_utf8 = true;
 };
 
 /// Parses every network of a file (the format is recognised from its first significant line: a
@@ -48,6 +52,10 @@ struct ReadLimits {
 /// errors with positions; used for relations given on a command line.
 [[nodiscard]] std::optional<Relation> read_relation(const diag::SourceManager& sources, diag::FileId file,
                                                     diag::DiagnosticEngine& diags);
+
+/// True for the words the temporal commands print in place of a network (`consistent`,
+/// `inconsistent`, `unknown`); a line holding only one of them is refused by the readers.
+[[nodiscard]] bool is_verdict_word(std::string_view word);
 
 /// Writes a network in GQR format: `MAXINDEX #name`, each non-universal pair i < j, then `.`.
 void write_gqr(std::ostream& out, const Network& net, std::string_view name);
