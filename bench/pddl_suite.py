@@ -5,6 +5,7 @@ Markdown table (task, status, seconds, plan length, validity) and a summary; doc
 ("PDDL suite") shows a run beside the peers' figures.
 
     python3 bench/pddl_suite.py [--aipc build/tools/aipc/aipc] [--suite ../shared/pddl] [--timeout 10]
+                                [--search auto|gbfs-ff|gbfs-add|pocl]
 """
 import argparse
 import os
@@ -58,7 +59,7 @@ def main():
     ap.add_argument('--aipc', default=os.path.join(ROOT, 'build', 'tools', 'aipc', 'aipc'))
     ap.add_argument('--suite', default=os.path.join(ROOT, '..', 'shared', 'pddl'))
     ap.add_argument('--timeout', type=float, default=10)
-    ap.add_argument('--search', default='auto', choices=['auto', 'gbfs-ff', 'gbfs-add'])
+    ap.add_argument('--search', default='auto', choices=['auto', 'gbfs-ff', 'gbfs-add', 'pocl'])
     a = ap.parse_args()
     if not os.path.isdir(a.suite):
         print(f'no benchmark suite at {a.suite}', file=sys.stderr)

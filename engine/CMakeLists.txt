@@ -1,6 +1,6 @@
 # libaip: the engine. Public headers are included as <aip/STAGE/...>; in the build tree an include
 # folder of links maps aip/STAGE onto engine/STAGE, and installation copies them to the same names.
-set(AIP_STAGES diag support temporal model planner translate codegen pipeline pddl statespace)
+set(AIP_STAGES diag support temporal model planner translate codegen pipeline pddl statespace pocl)
 set(AIP_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${AIP_INCLUDE_ROOT}/aip)
 foreach(stage IN LISTS AIP_STAGES)
@@ -105,6 +105,10 @@ add_library(aip
   statespace/state.cpp
   statespace/relaxed.cpp
   statespace/search.cpp
+  pocl/order.cpp
+  pocl/costs.cpp
+  pocl/plan.cpp
+  pocl/search.cpp
 )
 add_library(aip::aip ALIAS aip)
 target_include_directories(aip PUBLIC

@@ -59,6 +59,11 @@ inline std::unique_ptr<Loaded> load_files(const std::filesystem::path& domain, c
   return l;
 }
 
+/// The grounded task, without limits.
+inline statespace::GroundTask ground(const Task& t) {
+  return statespace::ground(t, std::chrono::steady_clock::time_point::max(), 1'000'000).task;
+}
+
 /// Searches with default options (no time limit) after grounding.
 inline statespace::SearchResult solve(const Task& t, statespace::GroundTask& g,
                                       statespace::SearchOptions o = {}) {
@@ -67,13 +72,17 @@ inline statespace::SearchResult solve(const Task& t, statespace::GroundTask& g,
 }
 
 /// The plan as validator steps, through the IPC text and back (as `aipc pddl validate` reads it).
-inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const statespace::SearchResult& r) {
+inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const std::vector<statespace::ActionId>& plan) {
   std::vector<std::string> names;
-  for (statespace::ActionId a : r.plan) names.push_back(g.name(*l.task, a));
+  for (statespace::ActionId a : plan) names.push_back(g.name(*l.task, a));
   auto f = l.sources.add("plan.txt", write_plan(names));
   auto steps = read_plan(l.sources, f, l.diags);
   if (!steps) return false;
   return validate(*l.task, *steps, {f, 0, 1}, l.diags);
+}
+
+inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const statespace::SearchResult& r) {
+  return plan_is_valid(l, g, r.plan);
 }
 
 }  // namespace aip::pddl::testing

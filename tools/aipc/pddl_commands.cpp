@@ -12,6 +12,7 @@
 #include "aip/pddl/lift.hpp"
 #include "aip/pddl/pddl.hpp"
 #include "aip/pddl/validate.hpp"
+#include "aip/pocl/search.hpp"
 #include "aip/statespace/ground.hpp"
 #include "aip/statespace/search.hpp"
 #include "aip/support/file.hpp"
@@ -27,6 +28,9 @@ struct PddlArgs {
   std::string problem;
   std::string plan;
   std::string search = "auto";
+  std::int64_t weight = 1;       ///< pocl: f = steps + weight × h
+  std::string flaws = "lcfr";    ///< pocl: lcfr (fewest repairs) or mc (most costly open condition)
+  bool partial_order = false;    ///< pocl: print the order among the steps as comments
   bool stats = false;
 };
 
@@ -50,52 +54,104 @@ statespace::Limits limits(const Driver& d) {
   return l;
 }
 
+// What either search found, in the terms the command reports.
+struct Found {
+  statespace::Outcome outcome = statespace::Outcome::limit;
+  statespace::Limit limit = statespace::Limit::none;
+  std::vector<statespace::ActionId> plan;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> order;  ///< pocl: the partial order over `plan`
+  std::string stats;
+  std::uint64_t expanded = 0;
+  std::uint64_t met = 0;  ///< states met (forward), partial plans made (pocl)
+};
+
+Found forward(const statespace::GroundTask& g, const PddlArgs& args, const statespace::Limits& l) {
+  statespace::SearchOptions o;
+  o.limits = l;
+  o.heuristic = args.search == "gbfs-add" ? statespace::HeuristicKind::add : statespace::HeuristicKind::ff;
+  statespace::SearchResult r = statespace::search(g, o);
+  const auto& st = r.stats;
+  return {r.outcome, r.limit, std::move(r.plan), {},
+          fmt::format("search ({}): {} expanded, {} evaluated, {} generated, {} states, initial h {}",
+                      args.search == "gbfs-add" ? "gbfs-add" : "gbfs-ff", st.expanded, st.evaluated, st.generated,
+                      st.states, st.initial_h),
+          st.expanded, st.states};
+}
+
+Found partial_order(const statespace::GroundTask& g, const PddlArgs& args, const statespace::Limits& l) {
+  pocl::Options o;
+  o.limits = l;
+  o.weight = args.weight;
+  o.flaws = args.flaws == "mc" ? pocl::FlawOrder::most_cost : pocl::FlawOrder::least_cost;
+  pocl::Result r = pocl::search(g, o);
+  const auto& st = r.stats;
+  return {r.outcome, r.limit, std::move(r.plan), std::move(r.order),
+          fmt::format("search (pocl, weight {}, {}): {} expanded, {} generated, {} dead, open list peak {}, "
+                      "initial h {}",
+                      args.weight, args.flaws, st.expanded, st.generated, st.dead, st.open_peak, st.initial_h),
+          st.expanded, st.generated};
+}
+
+// The plan in the IPC format; with --partial-order, the order among its steps as comments.
+std::string plan_text(const pddl::Task& task, const statespace::GroundTask& g, const Found& f, bool partial) {
+  std::vector<std::string> steps;
+  for (statespace::ActionId a : f.plan) steps.push_back(g.name(task, a));
+  std::string out = pddl::write_plan(steps);
+  if (!partial) return out;
+  out += fmt::format("; partial order: {} of {} pairs of steps ordered (transitive reduction below, steps "
+                     "numbered from 1)\n",
+                     f.order.size(), steps.empty() ? 0 : steps.size() * (steps.size() - 1) / 2);
+  for (auto [a, b] : f.order) out += fmt::format("; {} < {}\n", a + 1, b + 1);
+  return out;
+}
+
 int solve(Driver& d, const PddlArgs& args) {
   auto loaded = load(d, args);
   if (auto* code = std::get_if<int>(&loaded)) return *code;
   const pddl::Task& task = std::get<pddl::Task>(loaded);
   const auto start = std::chrono::steady_clock::now();
-  statespace::SearchOptions o;
-  o.limits = limits(d);
-  // auto: h_FF with preferred operators, the configuration that solves most of the IPC STRIPS
-  // benchmarks (docs/pddl.md).
-  o.heuristic = args.search == "gbfs-add" ? statespace::HeuristicKind::add : statespace::HeuristicKind::ff;
-  const auto deadline = o.limits.timeout.count() > 0 ? start + o.limits.timeout : std::chrono::steady_clock::time_point::max();
-  statespace::GroundResult g = statespace::ground(task, deadline, o.limits.max_ground_actions);
+  statespace::Limits l = limits(d);
+  const auto deadline = l.timeout.count() > 0 ? start + l.timeout : std::chrono::steady_clock::time_point::max();
+  statespace::GroundResult g = statespace::ground(task, deadline, l.max_ground_actions);
   const double ground_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  statespace::SearchResult r;
+  // auto: the forward search with h_FF and preferred operators, which solves the most IPC
+  // STRIPS benchmarks and the fastest (docs/pddl.md, docs/performance.md).
+  const bool pocl = args.search == "pocl";
+  Found f;
   if (g.stopped == statespace::Limit::none) {
-    if (o.limits.timeout.count() > 0) {
-      o.limits.timeout = std::max(std::chrono::milliseconds(1), std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    if (l.timeout.count() > 0) {
+      l.timeout = std::max(std::chrono::milliseconds(1), std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
     }
-    r = statespace::search(g.task, o);
+    f = pocl ? partial_order(g.task, args, l) : forward(g.task, args, l);
   } else {
-    r.limit = g.stopped;
+    f.limit = g.stopped;
   }
   if (args.stats) {
     const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     fmt::print(stderr, "grounding: {} atoms, {} actions, {} static facts folded, {:.1f} ms\n", g.task.atoms.size(),
                g.task.actions.size(), g.task.static_facts, ground_ms);
-    fmt::print(stderr, "search ({}): {} expanded, {} evaluated, {} generated, {} states, initial h {}, {:.1f} ms\n",
-               args.search == "gbfs-add" ? "gbfs-add" : "gbfs-ff", r.stats.expanded, r.stats.evaluated,
-               r.stats.generated, r.stats.states, r.stats.initial_h, total_ms - ground_ms);
+    fmt::print(stderr, "{}, {:.1f} ms\n", f.stats.empty() ? "search: not started" : f.stats, total_ms - ground_ms);
   }
-  if (r.outcome == statespace::Outcome::unsolvable) {
+  if (f.outcome == statespace::Outcome::unsolvable) {
     d.diags.report(diag::DiagId::pddl_no_plan, task.problem_where, task.problem_name,
                    g.task.goal_unreachable ? "the goal cannot be reached even when deletes are ignored"
-                                           : fmt::format("all {} reachable states were searched", r.stats.states));
+                   : pocl ? fmt::format("all {} partial plans were refined until a flaw had no repair", f.met)
+                          : fmt::format("all {} reachable states were searched", f.met));
     d.flush_diagnostics();
     return static_cast<int>(Exit::negative);
   }
-  if (r.outcome == statespace::Outcome::limit) {
-    d.diags.report(diag::DiagId::pddl_search_stopped, task.problem_where, task.problem_name, to_string(r.limit),
-                   r.stats.expanded, r.stats.states);
+  if (f.outcome == statespace::Outcome::limit) {
+    if (pocl) {
+      d.diags.report(diag::DiagId::pddl_pocl_stopped, task.problem_where, task.problem_name, to_string(f.limit),
+                     f.expanded, f.met);
+    } else {
+      d.diags.report(diag::DiagId::pddl_search_stopped, task.problem_where, task.problem_name, to_string(f.limit),
+                     f.expanded, f.met);
+    }
     d.flush_diagnostics();
     return static_cast<int>(Exit::undecided);
   }
-  std::vector<std::string> steps;
-  for (statespace::ActionId a : r.plan) steps.push_back(g.task.name(task, a));
-  bool written = d.emit(pddl::write_plan(steps));
+  bool written = d.emit(plan_text(task, g.task, f, args.partial_order));
   d.flush_diagnostics();
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
@@ -234,9 +290,17 @@ void add_pddl_commands(CLI::App& app, Driver& driver, int& exit_code) {
   solve_cmd->add_option("DOMAIN", args->domain, "the domain file")->required();
   solve_cmd->add_option("PROBLEM", args->problem, "the problem file")->required();
   solve_cmd->add_option("--search", args->search,
-                        "gbfs-ff (h_FF), gbfs-add (h_add) or auto (default: auto, which is gbfs-ff); both lazy, "
-                        "with preferred operators")
-      ->check(CLI::IsMember({"gbfs-ff", "gbfs-add", "auto"}));
+                        "gbfs-ff (forward, h_FF), gbfs-add (forward, h_add), pocl (partial order, as VHPOP) or auto "
+                        "(default: auto, which is gbfs-ff)")
+      ->check(CLI::IsMember({"gbfs-ff", "gbfs-add", "pocl", "auto"}));
+  solve_cmd->add_option("--weight", args->weight, "pocl: rank partial plans by steps + W × h (default 1, A*)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000}));
+  solve_cmd->add_option("--flaws", args->flaws,
+                        "pocl: the open condition repaired next: lcfr (the one with fewest repairs; default) or mc "
+                        "(a forced one, else the costliest by h_add)")
+      ->check(CLI::IsMember({"mc", "lcfr"}));
+  solve_cmd->add_flag("--partial-order", args->partial_order,
+                      "pocl: after the plan, the order its steps need, as comment lines '; I < J'");
   solve_cmd->add_flag("--stats", args->stats, "print grounding and search statistics on standard error");
   solve_cmd->callback([&driver, &exit_code, args] { exit_code = solve(driver, *args); });
 
