@@ -5,7 +5,7 @@ Markdown table (task, status, seconds, plan length, validity) and a summary; doc
 ("PDDL suite") shows a run beside the peers' figures.
 
     python3 bench/pddl_suite.py [--aipc build/tools/aipc/aipc] [--suite ../shared/pddl] [--timeout 10]
-                                [--search auto|gbfs-ff|gbfs-add|pocl]
+                                [--search auto|gbfs-ff|gbfs-add|pocl] [--weight W]
 """
 import argparse
 import os
@@ -37,9 +37,11 @@ def run(a, domain, problem, plan_path):
     d = os.path.join(a.suite, domain, 'domain.pddl')
     p = os.path.join(a.suite, domain, problem)
     start = time.monotonic()
+    extra = ['--weight', str(a.weight)] if a.search == 'pocl' else []
     try:
-        r = subprocess.run([a.aipc, '--timeout', str(a.timeout), 'pddl', 'solve', '--stats', '--search', a.search, d,
-                            p, '-o', plan_path], capture_output=True, text=True, timeout=a.timeout * 1.5 + 5)
+        command = [a.aipc, '--timeout', str(a.timeout), 'pddl', 'solve', '--stats', '--search', a.search, *extra, d, p,
+                   '-o', plan_path]
+        r = subprocess.run(command, capture_output=True, text=True, timeout=a.timeout * 1.5 + 5)
         code = r.returncode
         inner = sum(float(m) for m in re.findall(r'([\d.]+) ms', r.stderr)) or None
     except subprocess.TimeoutExpired:
@@ -60,6 +62,7 @@ def main():
     ap.add_argument('--suite', default=os.path.join(ROOT, '..', 'shared', 'pddl'))
     ap.add_argument('--timeout', type=float, default=10)
     ap.add_argument('--search', default='auto', choices=['auto', 'gbfs-ff', 'gbfs-add', 'pocl'])
+    ap.add_argument('--weight', type=int, default=1, help='pocl: the weight of h in steps + W x h')
     a = ap.parse_args()
     if not os.path.isdir(a.suite):
         print(f'no benchmark suite at {a.suite}', file=sys.stderr)

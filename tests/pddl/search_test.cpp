@@ -15,19 +15,8 @@ namespace {
 using statespace::HeuristicKind;
 using statespace::Outcome;
 
-const char* kDomain = R"(
-(define (domain hall)
-  (:requirements :strips :typing)
-  (:types room)
-  (:predicates (at ?r - room) (door ?a ?b - room) (lit ?r - room))
-  (:action go :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (at ?b) (not (at ?a))))
-  (:action light :parameters (?r - room) :precondition (at ?r) :effect (lit ?r)))
-)";
-
-std::string hall_problem(const std::string& doors, const std::string& goal) {
-  return "(define (problem h) (:domain hall) (:objects r1 r2 r3 r4 - room) (:init (at r1) " + doors + ") (:goal " +
-         goal + "))";
-}
+using testing::hall_problem;
+const char* const kDomain = testing::kHallDomain;
 
 TEST(PddlSearch, FindsValidPlansWithEitherHeuristic) {
   for (HeuristicKind h : {HeuristicKind::ff, HeuristicKind::add}) {

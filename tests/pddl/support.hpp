@@ -30,6 +30,22 @@ struct Loaded {
   }
 };
 
+/// Four rooms, doors between them given by the problem, a light in each: the searches' small task.
+inline const char* const kHallDomain = R"(
+(define (domain hall)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (door ?a ?b - room) (lit ?r - room))
+  (:action go :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+  (:action light :parameters (?r - room) :precondition (at ?r) :effect (lit ?r)))
+)";
+
+/// A hall problem starting in r1, with `doors` among the initial facts.
+inline std::string hall_problem(const std::string& doors, const std::string& goal) {
+  return "(define (problem h) (:domain hall) (:objects r1 r2 r3 r4 - room) (:init (at r1) " + doors + ") (:goal " +
+         goal + "))";
+}
+
 inline std::unique_ptr<Loaded> load_text(const std::string& domain, const std::string& problem) {
   auto l = std::make_unique<Loaded>();
   auto d = l->sources.add("domain.pddl", domain);

@@ -14,19 +14,9 @@ namespace {
 
 namespace pt = pddl::testing;
 
-const char* kHall = R"(
-(define (domain hall)
-  (:requirements :strips :typing)
-  (:types room)
-  (:predicates (at ?r - room) (door ?a ?b - room) (lit ?r - room))
-  (:action go :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (at ?b) (not (at ?a))))
-  (:action light :parameters (?r - room) :precondition (at ?r) :effect (lit ?r)))
-)";
+const char* const kHall = pt::kHallDomain;
 
-std::string hall(const std::string& doors, const std::string& goal) {
-  return "(define (problem h) (:domain hall) (:objects r1 r2 r3 r4 - room) (:init (at r1) " + doors + ") (:goal " +
-         goal + "))";
-}
+std::string hall(const std::string& doors, const std::string& goal) { return pt::hall_problem(doors, goal); }
 
 const std::string kBothWays = "(door r1 r2) (door r2 r3) (door r3 r4) (door r4 r3) (door r3 r2) (door r2 r1)";
 
