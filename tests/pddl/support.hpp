@@ -30,6 +30,22 @@ struct Loaded {
   }
 };
 
+/// Four rooms, doors between them given by the problem, a light in each: the searches' small task.
+inline const char* const kHallDomain = R"(
+(define (domain hall)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (door ?a ?b - room) (lit ?r - room))
+  (:action go :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+  (:action light :parameters (?r - room) :precondition (at ?r) :effect (lit ?r)))
+)";
+
+/// A hall problem starting in r1, with `doors` among the initial facts.
+inline std::string hall_problem(const std::string& doors, const std::string& goal) {
+  return "(define (problem h) (:domain hall) (:objects r1 r2 r3 r4 - room) (:init (at r1) " + doors + ") (:goal " +
+         goal + "))";
+}
+
 inline std::unique_ptr<Loaded> load_text(const std::string& domain, const std::string& problem) {
   auto l = std::make_unique<Loaded>();
   auto d = l->sources.add("domain.pddl", domain);
@@ -59,6 +75,11 @@ inline std::unique_ptr<Loaded> load_files(const std::filesystem::path& domain, c
   return l;
 }
 
+/// The grounded task, without limits.
+inline statespace::GroundTask ground(const Task& t) {
+  return statespace::ground(t, std::chrono::steady_clock::time_point::max(), 1'000'000).task;
+}
+
 /// Searches with default options (no time limit) after grounding.
 inline statespace::SearchResult solve(const Task& t, statespace::GroundTask& g,
                                       statespace::SearchOptions o = {}) {
@@ -67,13 +88,17 @@ inline statespace::SearchResult solve(const Task& t, statespace::GroundTask& g,
 }
 
 /// The plan as validator steps, through the IPC text and back (as `aipc pddl validate` reads it).
-inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const statespace::SearchResult& r) {
+inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const std::vector<statespace::ActionId>& plan) {
   std::vector<std::string> names;
-  for (statespace::ActionId a : r.plan) names.push_back(g.name(*l.task, a));
+  for (statespace::ActionId a : plan) names.push_back(g.name(*l.task, a));
   auto f = l.sources.add("plan.txt", write_plan(names));
   auto steps = read_plan(l.sources, f, l.diags);
   if (!steps) return false;
   return validate(*l.task, *steps, {f, 0, 1}, l.diags);
+}
+
+inline bool plan_is_valid(Loaded& l, const statespace::GroundTask& g, const statespace::SearchResult& r) {
+  return plan_is_valid(l, g, r.plan);
 }
 
 }  // namespace aip::pddl::testing
