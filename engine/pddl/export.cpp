@@ -79,7 +79,7 @@ class Exporter {
         for (const model::Instance* o : w_.objects) {
           std::vector<std::optional<ConstId>> args(p.params.size());
           args[static_cast<std::size_t>(p.patient)] = d_.constants.object(o);
-          add(std::move(args), "--" + sanitize(o->name));
+          add(args, "--" + sanitize(o->name));
         }
       }
       if (!any) out_.skipped.push_back(p.name);

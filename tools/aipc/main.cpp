@@ -6,7 +6,7 @@
 #include <type_traits>
 #include <iostream>
 
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX declares sigaction here
 
 #include <CLI/CLI.hpp>
 

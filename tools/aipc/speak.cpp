@@ -18,8 +18,6 @@
 
 #include "aip/support/output.hpp"
 
-extern char** environ;
-
 namespace aip::cli {
 
 namespace {

@@ -1,6 +1,6 @@
 // aip-repl: assert Allen relations between tasks, ask what they imply and why. Interactive on a
 // terminal (line editing, history, completion); a plain script reader when piped.
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX declares sigaction here
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
