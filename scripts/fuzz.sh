@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target of the .aip front end (parser and semantic analysis) with clang in
-# its own build folder, and runs it.
+# Builds the libFuzzer targets of the .aip front end (parser and semantic analysis) and of the
+# temporal network readers (GQR and named notation) with clang in its own build folder, and runs
+# them: the front end for two thirds of the time, the readers for the rest.
 # Usage: scripts/fuzz.sh [SECONDS]   (default 60). Fails on any crash, leak, timeout or broken
 # invariant; the input that did it is left in BUILD/fuzz-artifacts/. See docs/fuzzing.md.
 # Environment: AIP_FUZZ_BUILD_DIR (default build-fuzz); AIP_FUZZ_FRESH=1 starts from the seeds
@@ -24,7 +25,7 @@ if ! grep -qs '^AIP_BUILD_FUZZERS:BOOL=ON' "$build/CMakeCache.txt"; then
   cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O1 -g1' \
     -DAIP_BUILD_FUZZERS=ON -DAIP_BUILD_TOOLS=OFF -DAIP_BUILD_BENCHMARKS=OFF >/dev/null
 fi
-cmake --build "$build" --target aip_parse_fuzz -j"$(nproc)"
+cmake --build "$build" --target aip_parse_fuzz aip_network_fuzz -j"$(nproc)"
 fuzzer="$build/tests/fuzz/aip_parse_fuzz"
 
 # Seeds: every .aip file of the tree, copied afresh; the corpus grows across runs.
@@ -44,5 +45,23 @@ echo "fuzz: $n seed files, $(find "$corpus" -type f | wc -l) corpus files, runni
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-"$fuzzer" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+front=$(( seconds - seconds / 3 ))
+"$fuzzer" -max_total_time="$front" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
   -dict=tests/fuzz/aip.dict -artifact_prefix="$artifacts/" -print_final_stats=1 "$corpus" "$seeds"
+
+# The network readers, seeded with every network file of the tree; their corpus grows apart.
+net_seeds="$build/fuzz-network-seeds"
+net_corpus="$build/fuzz-network-corpus"
+rm -rf "$net_seeds"
+if [ "${AIP_FUZZ_FRESH:-0}" = 1 ]; then rm -rf "$net_corpus"; fi
+mkdir -p "$net_seeds" "$net_corpus"
+n=0
+for f in examples/temporal/*.net tests/cli/aipc/*.net tests/cli/aipc/*.csp tests/cli/repl/data/*.net; do
+  cp "$f" "$net_seeds/$(echo "$f" | tr '/' '_')"
+  n=$((n + 1))
+done
+echo "fuzz: $n network seed files, running the readers for $(( seconds / 3 ))s" >&2
+if [ $(( seconds / 3 )) -gt 0 ]; then
+  "$build/tests/fuzz/aip_network_fuzz" -max_total_time=$(( seconds / 3 )) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="$artifacts/network-" -print_final_stats=1 "$net_corpus" "$net_seeds"
+fi

@@ -16,3 +16,8 @@ target_include_directories(aip_parse_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(aip_parse_fuzz PRIVATE aip::aip aip::warnings)
 target_compile_options(aip_parse_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(aip_parse_fuzz PRIVATE -fsanitize=fuzzer)
+
+add_executable(aip_network_fuzz network_fuzz.cpp)
+target_link_libraries(aip_network_fuzz PRIVATE aip::aip aip::warnings)
+target_compile_options(aip_network_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(aip_network_fuzz PRIVATE -fsanitize=fuzzer)
