@@ -217,10 +217,8 @@ int plan(Driver& d, const PlanArgs& args) {
   bool written = d.emit(out);
   d.flush_diagnostics(c);
   if (d.options.verbose) {  // on standard error: never into the document
-    std::fputs(fmt::format("search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n",
-                           r.stats.nodes, r.stats.backtracks, r.stats.milliseconds, r.check.orders)
-                   .c_str(),
-               stderr);
+    fmt::print(stderr, "search: {} refinements, {} backtracks, {:.1f} ms; checked on {} endpoint orders\n", r.stats.nodes,
+               r.stats.backtracks, r.stats.milliseconds, r.check.orders);
   }
   return static_cast<int>(written ? Exit::ok : Exit::cannot_create);
 }
