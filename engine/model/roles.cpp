@@ -34,6 +34,7 @@ constexpr std::array<RoleInfo, role_count> infos{{
     {"torque-needed", Type::Kind::quantity, Dimension::torque, "a torque"},
     {"action-time", Type::Kind::quantity, Dimension::time, "a time"},
     {"approach-direction", Type::Kind::symbol, Dimension::none, "a symbol"},
+    {"stowage", Type::Kind::object, Dimension::none, "an object (a place)"},
 }};
 
 const RoleInfo& info(Role r) { return infos[static_cast<std::size_t>(r)]; }

@@ -40,8 +40,9 @@ enum class Role : std::uint8_t {
   torque_needed,    ///< torque: the torque it takes to turn an object
   action_time,      ///< time: how long one action takes the agent, on average
   approach_direction,  ///< symbol: the side a thing opens toward, the one a hand comes from
+  stowage,          ///< object: the place a thing may be set down at while it is not worked on
 };
-inline constexpr std::size_t role_count = 19;
+inline constexpr std::size_t role_count = 20;
 
 /// `hands-needed`: the name a role is written with.
 [[nodiscard]] std::string_view role_name(Role r);

@@ -103,24 +103,117 @@ std::optional<Failure> OrderingSearch::check_stage(const Progress& p, const std:
   // The world: every condition holds as the stage starts, on arms of its own for each step.
   std::vector<int> steps;
   for (int a : stage) steps.push_back(primitive(a));
-  if (!m_.move) return sim_.stage_holds(p.world, steps, p.span, p.last_arm, draft);
+  if (!m_.move && !set_down_) return sim_.stage_holds(p.world, steps, p.span, p.last_arm, draft);
   StageDraft own;
   StageDraft& d = draft ? *draft : own;
+  if (set_down_) return check_with_stowage(p, steps, d);
   if (auto f = sim_.stage_holds(p.world, steps, p.span, p.last_arm, &d)) return f;
-  return check_moves(p, steps, d);
+  return check_moves(p.world, steps, d);
+}
+
+// With objects the agent may set down: the stage as it is (after taking up again what it works
+// on), else after setting down one object a hand holds, else all of them. The first failure is
+// the reason when no set-down helps.
+std::optional<Failure> OrderingSearch::check_with_stowage(const Progress& p, const std::vector<int>& steps, StageDraft& d) const {
+  std::optional<Failure> first = check_world(p, steps, {}, d);
+  if (!first || !first->reason) return first;
+  std::vector<ConstId> candidates;
+  for (ConstId o : sim_.held(p.world)) {
+    if (!m_.stowage.count(o)) continue;
+    if (std::any_of(steps.begin(), steps.end(), [&](int x) { return m_.patient(x) == o; })) continue;
+    candidates.push_back(o);
+  }
+  std::vector<std::vector<ConstId>> tries;
+  for (ConstId o : candidates) tries.push_back({o});
+  if (candidates.size() > 1) tries.push_back(candidates);
+  for (const std::vector<ConstId>& set_down : tries) {
+    StageDraft t;
+    if (!check_world(p, steps, set_down, t)) {
+      d = std::move(t);
+      return std::nullopt;
+    }
+  }
+  return first;
+}
+
+// The stage's world check with the inserted steps before it: each object of `set_down` carried
+// to its stowage and released, then each stowed object a step of the stage works on grasped and
+// carried back to where it was set down from; each inserted step is checked as a stage of its
+// own (its conditions on some arm, the agent's move to it, what it holds kept within reach).
+std::optional<Failure> OrderingSearch::check_world(const Progress& p, const std::vector<int>& steps,
+                                                   const std::vector<ConstId>& set_down, StageDraft& d) const {
+  d = StageDraft{};
+  std::vector<std::pair<ConstId, int>> take_up;  // the object and the step of the stage on it
+  for (int x : steps) {
+    const std::optional<ConstId> o = m_.patient(x);
+    if (o && p.stowed.count(*o) && std::none_of(take_up.begin(), take_up.end(), [&](const auto& t) { return t.first == *o; })) {
+      take_up.emplace_back(*o, x);
+    }
+  }
+  if (set_down.empty() && take_up.empty()) {
+    if (auto f = sim_.stage_holds(p.world, steps, p.span, p.last_arm, &d)) return f;
+    return m_.move ? check_moves(p.world, steps, d) : std::nullopt;
+  }
+  // The inserted steps are done on a copy of the world.
+  Overlay world = p.world;
+  std::map<ConstId, int> last_arm = p.last_arm;
+  auto insert = [&](int s) -> std::optional<Failure> {
+    StageDraft one;
+    if (auto f = sim_.stage_holds(world, {s}, p.span, last_arm, &one)) return f;
+    if (m_.move) {
+      if (auto f = check_moves(world, {s}, one)) return f;
+    }
+    if (one.arrival) world.set(m_.agent_location(), {*one.arrival, -1}, nullptr);
+    for (const auto& [f, v] : one.writes.front()) world.set(f, {v, s}, nullptr);
+    if (const std::optional<ConstId> o = m_.patient(s); o && !one.arms.front().empty()) last_arm[*o] = one.arms.front().front();
+    d.inserted.push_back(Inserted{s, std::move(one.arms.front()), std::move(one.writes.front()), one.arrival, one.move});
+    return std::nullopt;
+  };
+  for (ConstId o : set_down) {
+    const Stowage& st = m_.stowage.at(o);
+    // It comes back to where it is: a place a carry back was modelled for.
+    const std::optional<ConstId> at = sim_.place_of_object(world, o);
+    if (!at || !st.carry_back.count(*at)) return Failure::not_ready();
+    if (auto f = insert(st.carry_there)) return f;
+    if (auto f = insert(st.release)) return f;
+    d.stowing.emplace_back(o, *at);
+  }
+  for (const auto& [o, x] : take_up) {
+    const Stowage& st = m_.stowage.at(o);
+    for (int s : {st.grasp, st.carry_back.at(p.stowed.at(o))}) {
+      if (auto f = insert(s)) {
+        // The reason is the plan's step that needs the object back.
+        f->message = fmt::format("{} needs {} back from its stowage at {}, but {}", m_.name(x), sim_.value_text(o),
+                                 sim_.value_text(st.place), f->message);
+        f->step = x;
+        return f;
+      }
+    }
+    d.stowing.emplace_back(o, std::nullopt);
+  }
+  StageDraft rest;
+  if (auto f = sim_.stage_holds(world, steps, p.span, last_arm, &rest)) return f;
+  if (m_.move) {
+    if (auto f = check_moves(world, steps, rest)) return f;
+  }
+  d.arms = std::move(rest.arms);
+  d.writes = std::move(rest.writes);
+  d.arrival = rest.arrival;
+  d.move = rest.move;
+  return std::nullopt;
 }
 
 // A mobile agent goes where the stage is worked from, and what it holds stays within its reach
 // wherever it goes: a move translation inserts before the stage, and each step of the stage that
 // moves the agent, keeps every held object that does not go with it within reach.
-std::optional<Failure> OrderingSearch::check_moves(const Progress& p, const std::vector<int>& steps, StageDraft& d) const {
-  const std::optional<ConstId> here = sim_.agent_place(p.world);
-  const std::optional<ConstId> there = sim_.work_place(p.world, steps);
+std::optional<Failure> OrderingSearch::check_moves(const Overlay& world, const std::vector<int>& steps, StageDraft& d) const {
+  const std::optional<ConstId> here = sim_.agent_place(world);
+  const std::optional<ConstId> there = sim_.work_place(world, steps);
   d.arrival.reset();
   d.move = false;
   if (there && (!here || !sim_.within_reach(*here, *there))) {
     if (here) {
-      if (auto f = sim_.keeps_hold(p.world, *there, -1, steps.front(), {})) return f;
+      if (auto f = sim_.keeps_hold(world, *there, -1, steps.front(), {})) return f;
       d.move = true;
     }
     d.arrival = there;
@@ -137,7 +230,7 @@ std::optional<Failure> OrderingSearch::check_moves(const Progress& p, const std:
           if (g.attr == *m_.location && v == to && g.args.size() == 1 && !g.args[0].is_var()) carried.push_back(g.args[0].id);
         }
       }
-      if (auto fail = sim_.keeps_hold(p.world, to, steps[i], -1, carried)) return fail;
+      if (auto fail = sim_.keeps_hold(world, to, steps[i], -1, carried)) return fail;
     }
   }
   return std::nullopt;
@@ -147,6 +240,27 @@ std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>
                                              Undo* undo) {
   const int at = static_cast<int>(p.stages.size());
   const std::vector<std::vector<int>>& arms = draft.arms;
+  if (undo) {
+    undo->stage = stage;
+    undo->journal = journal_.size();
+  }
+  // The steps inserted before the stage, in order.
+  for (const Inserted& in : draft.inserted) {
+    if (in.arrival) p.world.set(m_.agent_location(), {*in.arrival, -1}, undo ? &journal_ : nullptr);
+    for (const auto& [f, v] : in.writes) p.world.set(f, {v, in.step}, undo ? &journal_ : nullptr);
+    if (const std::optional<ConstId> o = m_.patient(in.step); o && !in.arms.empty()) {
+      auto it = p.last_arm.find(*o);
+      if (undo) undo->last_arms.emplace_back(*o, it == p.last_arm.end() ? std::nullopt : std::optional<int>(it->second));
+      p.last_arm[*o] = in.arms.front();
+    }
+  }
+  for (const auto& [o, to] : draft.stowing) {
+    auto it = p.stowed.find(o);
+    if (undo) undo->stowed.emplace_back(o, it == p.stowed.end() ? std::nullopt : std::optional<ConstId>(it->second));
+    if (to) p.stowed[o] = *to;
+    else p.stowed.erase(o);
+  }
+  p.inserted.push_back(draft.inserted);
   std::vector<int> closed;
   std::vector<int> steps;
   for (std::size_t i = 0; i < stage.size(); ++i) {
@@ -171,10 +285,6 @@ std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>
       sp.second = at;
       if (--p.remaining[static_cast<std::size_t>(t)] == 0) closed.push_back(t);
     }
-  }
-  if (undo) {
-    undo->stage = stage;
-    undo->journal = journal_.size();
   }
   if (draft.arrival) {
     p.world.set(m_.agent_location(), {*draft.arrival, -1}, undo ? &journal_ : nullptr);
@@ -215,6 +325,11 @@ void OrderingSearch::revert(Progress& p, Undo& u) {
     if (it->second) p.last_arm[it->first] = *it->second;
     else p.last_arm.erase(it->first);
   }
+  for (auto it = u.stowed.rbegin(); it != u.stowed.rend(); ++it) {
+    if (it->second) p.stowed[it->first] = *it->second;
+    else p.stowed.erase(it->first);
+  }
+  p.inserted.pop_back();
   p.world.undo(journal_, u.journal);
   p.stages.pop_back();
   p.arrivals.pop_back();
@@ -252,10 +367,21 @@ void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
     out.arms[x] = p.arms[a].empty() ? std::vector<int>{0} : p.arms[a];
     index[x] = a;
   }
-  // The writes of each stage, replayed from the initial state; a mobile agent's arrivals with them.
+  // The writes of each stage, replayed from the initial state; the steps inserted before it and
+  // a mobile agent's arrivals with them.
   Overlay world(initial_);
   std::vector<std::vector<StateWrite>> writes;
+  std::vector<std::vector<std::vector<StateWrite>>> inserted(p.stages.size());
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
+    for (const Inserted& in : p.inserted[k]) {
+      if (in.arrival) world.set(m_.agent_location(), {*in.arrival, -1}, nullptr);
+      std::vector<StateWrite> own;
+      for (const auto& [f, v] : in.writes) {
+        world.set(f, {v, in.step}, nullptr);
+        own.push_back({in.step, f, v});
+      }
+      inserted[k].push_back(std::move(own));
+    }
     if (k < p.arrivals.size() && p.arrivals[k]) {
       world.set(m_.agent_location(), {p.arrivals[k]->place, -1}, nullptr);
     }
@@ -267,62 +393,76 @@ void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
     writes.push_back(std::move(stage_writes));
   }
   out.writes = std::move(writes);
-  insert_moves(p, out);
+  insert_steps(p, out, inserted);
 }
 
-// The moves the search decided on become steps of the agent's plan, each a stage of its own
-// before the stage it takes the agent to, a subtask of that stage's first step's parent; every
-// later stage moves up, and the new steps are related to the others as the stages say.
-void OrderingSearch::insert_moves(const Progress& p, AgentPlan& out) const {
+// The steps the search decided on become steps of the agent's plan, each a stage of its own
+// before the stage it was inserted for: the moves, the set-downs and the take-ups. Each is a
+// subtask of that stage's first step's parent, named after the plan's own steps of its
+// primitive (`move-to-N`, `carry-to-N`: N past every number the plan gives one); every later
+// stage moves up, and the new steps are related to the others as the stages say.
+void OrderingSearch::insert_steps(const Progress& p, AgentPlan& out,
+                                  std::vector<std::vector<std::vector<StateWrite>>>& inserted) const {
   std::size_t count = 0;
-  for (const std::optional<Arrival>& a : p.arrivals) count += a && a->move ? 1 : 0;
-  if (count == 0 || !m_.move) return;
+  for (std::size_t k = 0; k < p.stages.size(); ++k) {
+    count += p.arrivals[k] && p.arrivals[k]->move ? 1 : 0;
+    for (const Inserted& in : p.inserted[k]) count += in.move ? 2 : 1;
+  }
+  if (count == 0) return;
   // Stage k of the search's ordering is stage shifted[k] of the refined one.
   std::vector<int> shifted(p.stages.size(), 0);
-  int inserted = 0;
+  int added = 0;
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
-    if (p.arrivals[k] && p.arrivals[k]->move) ++inserted;
-    shifted[k] = static_cast<int>(k) + inserted;
+    for (const Inserted& in : p.inserted[k]) added += in.move ? 2 : 1;
+    if (p.arrivals[k] && p.arrivals[k]->move) ++added;
+    shifted[k] = static_cast<int>(k) + added;
   }
   for (auto& sp : out.span) {
     if (sp.first >= 0) sp = {shifted[static_cast<std::size_t>(sp.first)], shifted[static_cast<std::size_t>(sp.second)]};
   }
-  // Names after the plan's own: move-to-N with N past every number the plan gives one.
-  int number = 0;
-  const std::string prefix = m_.move->name + "-";
-  for (const planner::PlanStep& s : out.plan.steps) {
-    if (s.name.rfind(prefix, 0) != 0) continue;
-    const std::string rest = s.name.substr(prefix.size());
-    if (!rest.empty() && rest.size() < 9 && std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-      number = std::max(number, std::stoi(rest));
+  // Per primitive name, the last number the plan gives a step of it.
+  std::map<std::string, int> numbers;
+  auto next_name = [&](const std::string& primitive) {
+    auto [it, fresh] = numbers.emplace(primitive, 0);
+    if (fresh) {
+      const std::string prefix = primitive + "-";
+      for (const planner::PlanStep& s : out.plan.steps) {
+        if (s.name.rfind(prefix, 0) != 0) continue;
+        const std::string rest = s.name.substr(prefix.size());
+        if (!rest.empty() && rest.size() < 9 && std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+          it->second = std::max(it->second, std::stoi(rest));
+        }
+      }
     }
-  }
+    return fmt::format("{}-{}", primitive, ++it->second);
+  };
   Ordering stages;
   std::vector<std::vector<StateWrite>> writes;
-  const planner::Fluent place = m_.agent_location();
+  const planner::Fluent place = m_.location ? m_.agent_location() : planner::Fluent{};
   for (temporal::Network* net : {&out.plan.network, &out.network}) net->reserve(net->size() + count);
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
-    if (p.arrivals[k] && p.arrivals[k]->move) {
-      const int first = p.stages[k].front();
-      planner::PlanStep step;
-      step.name = prefix + std::to_string(++number);
-      step.primitive = m_.move;
+    const int first = p.stages[k].front();
+    int before = p.arrivals[k] && p.arrivals[k]->move ? 1 : 0;
+    for (const Inserted& in : p.inserted[k]) before += in.move ? 2 : 1;
+    int at = shifted[k] - before;
+    // One new step: its plan step, its stage, its writes, its relations in both networks.
+    auto add = [&](planner::PlanStep step, std::vector<int> arms, std::vector<StateWrite> own) {
+      step.name = next_name(step.primitive->name);
       step.parent = m_.step(first).parent;
-      step.args = {planner::Term::constant(p.arrivals[k]->place)};
       const int s = static_cast<int>(out.plan.steps.size());
-      const int at = shifted[k] - 1;
       out.plan.steps.push_back(std::move(step));
       out.span.emplace_back(at, at);
       for (int t = out.plan.steps.back().parent; t >= 0; t = out.plan.steps[static_cast<std::size_t>(t)].parent) {
         auto& sp = out.span[static_cast<std::size_t>(t)];
         sp.first = std::min(sp.first, at);
       }
-      out.arm.push_back(0);
-      out.arms.push_back({0});
+      out.arm.push_back(arms.empty() ? 0 : arms.front());
+      out.arms.push_back(arms.empty() ? std::vector<int>{0} : arms);
       if (!out.begin_set.empty()) out.begin_set.emplace_back();
       if (!out.end_set.empty()) out.end_set.emplace_back();
       stages.push_back({s});
-      writes.push_back({StateWrite{s, place, p.arrivals[k]->place}});
+      for (StateWrite& w : own) w.step = s;
+      writes.push_back(std::move(own));
       for (temporal::Network* net : {&out.plan.network, &out.network}) {
         const temporal::NodeId n = net->add_node(out.plan.steps.back().name);
         const auto f = static_cast<NodeId>(first);
@@ -332,7 +472,20 @@ void OrderingSearch::insert_moves(const Progress& p, AgentPlan& out) const {
           else if (sj.first >= 0) net->set(n, j, span_relation({at, at}, sj));
         }
       }
+      ++at;
+    };
+    auto move = [&](ConstId to) {
+      planner::PlanStep step;
+      step.primitive = m_.move;
+      step.args = {planner::Term::constant(to)};
+      add(std::move(step), {}, {StateWrite{-1, place, to}});
+    };
+    for (std::size_t i = 0; i < p.inserted[k].size(); ++i) {
+      const Inserted& in = p.inserted[k][i];
+      if (in.move && in.arrival) move(*in.arrival);
+      add(m_.step(in.step), in.arms, std::move(inserted[k][i]));
     }
+    if (p.arrivals[k] && p.arrivals[k]->move) move(p.arrivals[k]->place);
     stages.push_back(p.stages[k]);
     writes.push_back(std::move(out.writes[k]));
   }
@@ -340,14 +493,23 @@ void OrderingSearch::insert_moves(const Progress& p, AgentPlan& out) const {
   out.writes = std::move(writes);
 }
 
+void OrderingSearch::allow_set_down() {
+  set_down_ = true;
+  deepest_ = 0;
+  failures_.clear();
+  simultaneous_.clear();
+}
+
 void OrderingSearch::reject(AgentPlan& out) {
   if (failures_.empty()) failures_ = simultaneous_;
   if (failures_.empty()) failures_.push_back({Rejection::Kind::functional, -1, -1, "no order of the steps works for the agent", nullptr});
+  // A step translation would have inserted is no step of the plan a rejection can point at.
+  auto planned = [&](int s) { return s >= 0 && !m_.is_inserted(s) ? s : -1; };
   for (const Failure& f : failures_) {
     Rejection r;
     r.kind = f.kind;
-    r.step = f.step;
-    r.other = f.other;
+    r.step = planned(f.step);
+    r.other = planned(f.other);
     r.message = f.message;
     r.condition = f.condition;
     out.rejections.push_back(std::move(r));

@@ -137,10 +137,35 @@ std::vector<int> Simulation::arm_preference(const std::map<ConstId, int>& last_a
 // Where step `s`'s patient is as the ordering stands: its `location`, if that is a place.
 std::optional<ConstId> Simulation::place_of(const Overlay& world, int s) const {
   const std::optional<ConstId> o = m_.patient(s);
-  if (!o || !m_.location) return std::nullopt;
-  const std::optional<ConstId> at = world.get(Fluent{*m_.location, {Term::constant(*o)}});
+  return o ? place_of_object(world, *o) : std::nullopt;
+}
+
+std::optional<ConstId> Simulation::place_of_object(const Overlay& world, ConstId o) const {
+  if (!m_.location) return std::nullopt;
+  const std::optional<ConstId> at = world.get(Fluent{*m_.location, {Term::constant(o)}});
   if (!at || d_.constants.value(*at).kind != model::Value::Kind::object) return std::nullopt;
   return at;
+}
+
+// What arm `arm` holds: its own `holding` when each arm has one, else the agent's.
+Fluent Simulation::holding_fluent(int arm) const {
+  if (m_.per_arm.count(*m_.holding)) {
+    return Fluent{*m_.holding, {Term::constant(m_.self), Term::constant(m_.arm_consts[static_cast<std::size_t>(arm)])}};
+  }
+  return Fluent{*m_.holding, {Term::constant(m_.self)}};
+}
+
+std::vector<ConstId> Simulation::held(const Overlay& world) const {
+  std::vector<ConstId> out;
+  if (!m_.holding) return out;
+  const View v{world, nullptr};
+  for (int arm = 0; arm < m_.capacity; ++arm) {
+    const std::optional<ConstId> o = v.get(holding_fluent(arm));
+    if (o && d_.constants.value(*o).kind == model::Value::Kind::object && std::find(out.begin(), out.end(), *o) == out.end()) {
+      out.push_back(*o);
+    }
+  }
+  return out;
 }
 
 // Whether the agent can work at places a and b at once: both hands within one arm's reach of
@@ -249,8 +274,7 @@ std::optional<Failure> Simulation::keeps_hold(const Overlay& world, ConstId to, 
   if (!m_.holding || !m_.location) return std::nullopt;
   const View v{world, nullptr};
   for (int arm = 0; arm < m_.capacity; ++arm) {
-    const Fluent f = m_.per_arm.count(*m_.holding) ? Fluent{*m_.holding, {Term::constant(m_.self), Term::constant(m_.arm_consts[static_cast<std::size_t>(arm)])}}
-                                                   : Fluent{*m_.holding, {Term::constant(m_.self)}};
+    const Fluent f = holding_fluent(arm);
     const std::optional<ConstId> held = v.get(f);
     if (!held || d_.constants.value(*held).kind != model::Value::Kind::object) continue;
     if (std::find(carried.begin(), carried.end(), *held) != carried.end()) continue;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "aip/planner/expansion.hpp"
+#include "aip/translate/detail/physical.hpp"
 #include "aip/translate/detail/step_constraints.hpp"
 #include "aip/translate/physical.hpp"
 #include "aip/translate/pose.hpp"
@@ -23,7 +25,10 @@ bool PlanModel::related(int x, int y) const {
   return std::find(ax.begin(), ax.end(), y) != ax.end() || std::find(ay.begin(), ay.end(), x) != ay.end();
 }
 
-std::string PlanModel::name(int s) const { return fmt::format("{} {}", step(s).name, of(s).call); }
+std::string PlanModel::name(int s) const {
+  if (is_inserted(s)) return fmt::format("an inserted {}", of(s).call);
+  return fmt::format("{} {}", step(s).name, of(s).call);
+}
 
 int capacity(const model::Model& m, const model::Instance& agent) {
   const model::Value* v = model::role_value(m, agent, model::Role::arms);
@@ -125,6 +130,222 @@ std::unordered_map<ConstId, std::vector<ConstId>> parts_of(planner::Domain& d) {
   return out;
 }
 
+// The agent's own primitives for setting an object down and taking it up, found from its
+// constraints (stdlib `arm`), never by name: a grasp of one object makes `holding` that object;
+// a release of one object it holds makes `holding` nil; a carry of an object it holds to a place
+// makes its `location` that place.
+struct Handling {
+  const model::Primitive* grasp = nullptr;
+  const model::Primitive* release = nullptr;
+  const model::Primitive* carry = nullptr;
+};
+
+Handling own_handling(const model::Model& m, const model::Instance& agent) {
+  const std::optional<std::string_view> holding = m.role(model::Role::holding);
+  const std::optional<std::string_view> location = m.role(model::Role::location);
+  Handling out;
+  if (!holding || !location) return out;
+  auto own = [](const model::Path& p, std::string_view attr) {
+    return p.root.kind == model::Term::Kind::self && p.attrs.size() == 1 && p.attrs[0] == attr;
+  };
+  auto param = [](const model::Path& p, const model::Constraint& k, std::size_t i) {
+    return p.attrs.empty() && p.root.kind == model::Term::Kind::variable && i < k.params.size() && p.root.variable == k.params[i];
+  };
+  auto nil = [](const model::Path& p) {
+    return p.attrs.empty() && p.root.kind == model::Term::Kind::value && p.root.value.kind == model::Value::Kind::nil;
+  };
+  for (const model::Primitive* prim : agent.can) {
+    bool gives = false, frees = false, needs_held = false, takes_agent = false;
+    for (const StepConstraint& sc : step_constraints(agent, prim, {})) {
+      const model::Constraint& k = *sc.constraint;
+      for (const model::Condition& c : k.conditions.preconditions) {
+        if (c.op == model::Op::eq && own(c.lhs, *holding) && param(c.rhs, k, 0)) needs_held = true;
+      }
+      for (const model::Condition& e : k.conditions.main_effects) {
+        if (e.op == model::Op::eq && own(e.lhs, *holding) && param(e.rhs, k, 0)) gives = true;
+        if (e.op == model::Op::eq && own(e.lhs, *holding) && nil(e.rhs)) frees = true;
+      }
+      for (const auto* block : {&k.conditions.main_effects, &k.conditions.side_effects}) {
+        for (const model::Condition& e : *block) {
+          if (e.op == model::Op::eq && own(e.lhs, *location) && param(e.rhs, k, 1)) takes_agent = true;
+        }
+      }
+    }
+    const std::size_t n = prim->params.size();
+    if (n == 1 && gives && !out.grasp) out.grasp = prim;
+    if (n == 1 && frees && needs_held && !out.release) out.release = prim;
+    if (n == 2 && needs_held && takes_agent && !out.carry) out.carry = prim;
+  }
+  return out;
+}
+
+// A step translation may insert: `prim` on constant `args`. Its conditions and effects are
+// those the object model gives it, expanded as the planner expands a primitive; a value it
+// reads (`Place?.coordinates`) is bound as the world starts and stays one of its conditions,
+// so a step done after that value has changed fails its check rather than write a stale one.
+// Nullopt if a read has no value or a condition is quantified: the step is then not offered.
+std::optional<std::pair<planner::PlanStep, StepModel>> insertable(planner::Domain& d, const planner::World& world,
+                                                                  const model::Instance& agent, ConstId self,
+                                                                  const model::Primitive& prim, const std::vector<ConstId>& args,
+                                                                  const std::set<std::string>& written,
+                                                                  const std::set<Symbol>& per_arm,
+                                                                  const std::optional<Symbol>& hands_needed, int capacity) {
+  const std::vector<std::optional<ConstId>> bound(args.begin(), args.end());
+  planner::Expansion e = planner::expand_primitive(d, prim, bound);
+  if (!e.error.empty() || e.nodes.empty() || !e.nodes[0].quantified.empty()) return std::nullopt;
+  const planner::ExpansionNode& n = e.nodes[0];
+  std::vector<std::optional<ConstId>> value(e.vars.vars.size());
+  auto ground = [&](const Term& t) -> std::optional<Term> {
+    if (!t.is_var()) return t;
+    if (t.id < value.size() && value[t.id]) return Term::constant(*value[t.id]);
+    return std::nullopt;
+  };
+  auto ground_fluent = [&](const Fluent& f) -> std::optional<Fluent> {
+    Fluent g{f.attr, {}};
+    for (const Term& t : f.args) {
+      const std::optional<Term> x = ground(t);
+      if (!x) return std::nullopt;
+      g.args.push_back(*x);
+    }
+    return g;
+  };
+  // The reads, in as many passes as a chain of them takes (`a.b.c` reads a.b, then its c).
+  std::vector<const planner::Literal*> conditions;
+  for (const auto* block : {&n.subgoals, &n.preconditions}) {
+    for (const planner::Literal& l : *block) conditions.push_back(&l);
+  }
+  for (bool more = true; more;) {
+    more = false;
+    for (const planner::Literal* l : conditions) {
+      if (l->binding || l->op != planner::Op::eq || !l->value.is_var() || ground(l->value)) continue;
+      const std::optional<Fluent> f = ground_fluent(l->fluent);
+      if (!f) continue;
+      const std::optional<ConstId> have = world.initial.get(*f);
+      if (!have) return std::nullopt;
+      value[l->value.id] = *have;
+      more = true;
+    }
+  }
+  planner::PlanStep step;
+  step.name = prim.name;
+  step.primitive = &prim;
+  for (ConstId a : args) step.args.push_back(Term::constant(a));
+  StepModel m;
+  for (const auto* block : {&n.subgoals, &n.preconditions}) {
+    for (const planner::Literal& l : *block) {
+      planner::Literal g = l;
+      const std::optional<Fluent> f = ground_fluent(l.fluent);
+      const std::optional<Term> v = ground(l.value);
+      if (!f || !v) return std::nullopt;
+      g.fluent = *f;
+      g.value = *v;
+      planner::GroundCondition c;
+      c.fluent = g.fluent;
+      c.op = g.op;
+      c.value = g.value.id;
+      c.binding = g.binding;
+      if (g.binding) c.lhs = g.fluent.args.at(0).id;
+      c.text = planner::to_string(d, e.vars, g);
+      m.conditions.push_back(std::move(c));
+      (block == &n.subgoals ? step.subgoals : step.preconditions).push_back(std::move(g));
+    }
+  }
+  for (const planner::Effect& x : n.effects) {
+    const std::optional<Fluent> f = ground_fluent(x.fluent);
+    const std::optional<Term> v = ground(x.value);
+    if (!f || !v) return std::nullopt;
+    planner::Effect g = x;
+    g.fluent = *f;
+    g.value = *v;
+    m.effects.emplace_back(*f, v->id);
+    step.effects.push_back(std::move(g));
+  }
+  m.call = planner::call_text(d, planner::Plan{}, step);
+  if (!args.empty()) m.patient = args[0];
+  if (hands_needed && !args.empty()) {
+    if (auto h = world.initial.get(Fluent{*hands_needed, {Term::constant(args[0])}})) {
+      const model::Value& hv = d.constants.value(*h);
+      if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, capacity);
+    }
+  }
+  model_agent_rules(d, agent, self, &prim, step.args, written, per_arm, m);
+  return std::pair{std::move(step), std::move(m)};
+}
+
+// Whether a fixed agent reaches place `p` from its shoulder (a mobile one goes there).
+bool reaches_place(planner::Domain& d, const model::Instance& agent, const std::optional<double>& reach, ConstId p) {
+  const std::optional<Pose> pose = fixed_pose(d.model, agent);
+  if (!pose) return true;
+  const model::Instance* place = d.constants.value(p).object;
+  const model::Value* c = place ? model::role_value(d.model, *place, model::Role::coordinates) : nullptr;
+  const std::optional<Point> at = c ? point_of(*c) : std::nullopt;
+  return at && reach && distance_from_shoulder(*pose, *at) <= *reach;
+}
+
+// The set-downs the agent can make (docs/translation.md, "Setting a held object down"): for each
+// object a primitive of the plan acts on that has a stowage, the agent's carry there, release and
+// grasp, and a carry back to each place it may have been taken from; each physically possible
+// for the agent (payload, grip, reach from a mount), or the object is not offered.
+void model_stowage(planner::Domain& d, const planner::World& world, const model::Instance& agent,
+                   const std::set<std::string>& written, const std::optional<Symbol>& hands_needed, PlanModel& out) {
+  const Handling h = own_handling(d.model, agent);
+  if (!h.grasp || !h.release || !h.carry || !d.model.role(model::Role::stowage) || !out.location || !out.holding) return;
+  std::vector<ConstId> objects;
+  for (int x : out.primitives) {
+    const std::optional<ConstId> o = out.steps[static_cast<std::size_t>(x)].patient;
+    if (o && std::find(objects.begin(), objects.end(), *o) == objects.end()) objects.push_back(*o);
+  }
+  auto is_place = [&](ConstId c) { return d.constants.value(c).kind == model::Value::Kind::object; };
+  for (ConstId o : objects) {
+    const model::Instance* inst = d.constants.value(o).object;
+    const model::Value* v = inst ? model::role_value(d.model, *inst, model::Role::stowage) : nullptr;
+    if (!v || v->kind != model::Value::Kind::object || !v->object) continue;
+    const ConstId place = d.constants.object(v->object);
+    if (!reaches_place(d, agent, out.reach, place)) continue;
+    // Where it may be as it is set down: where it is, and where a step of the plan puts it.
+    std::vector<ConstId> from;
+    const Fluent where{*out.location, {Term::constant(o)}};
+    if (auto at = world.initial.get(where); at && is_place(*at)) from.push_back(*at);
+    for (int x : out.primitives) {
+      for (const auto& [f, to] : out.steps[static_cast<std::size_t>(x)].effects) {
+        if (f == where && is_place(to) && std::find(from.begin(), from.end(), to) == from.end()) from.push_back(to);
+      }
+    }
+    std::vector<std::pair<planner::PlanStep, StepModel>> made;
+    auto make = [&](const model::Primitive& prim, std::vector<ConstId> args) {
+      auto s = insertable(d, world, agent, out.self, prim, args, written, out.per_arm, hands_needed, out.capacity);
+      if (s) made.push_back(std::move(*s));
+      return s.has_value();
+    };
+    if (!make(*h.carry, {o, place}) || !make(*h.release, {o}) || !make(*h.grasp, {o})) continue;
+    std::vector<ConstId> back;
+    for (ConstId p : from) {
+      if (p != place && reaches_place(d, agent, out.reach, p) && make(*h.carry, {o, p})) back.push_back(p);
+    }
+    // The agent's figures against the object's, as for the plan's own steps.
+    planner::Plan mini;
+    mini.steps.resize(2);
+    for (const auto& [step, m] : made) mini.steps.push_back(step);
+    const std::vector<Rejection> why = physical_rejections(d, world, mini, agent, written);
+    if (std::any_of(why.begin(), why.end(), [](const Rejection& r) { return r.step >= 2 && r.step < 5; })) continue;
+    Stowage st;
+    st.place = place;
+    for (std::size_t i = 0; i < made.size(); ++i) {
+      const bool failed = std::any_of(why.begin(), why.end(), [&](const Rejection& r) { return r.step == static_cast<int>(i) + 2; });
+      if (failed) continue;  // a carry back that the agent cannot make
+      const int s = static_cast<int>(out.steps.size());
+      out.inserted.push_back(std::move(made[i].first));
+      out.steps.push_back(std::move(made[i].second));
+      out.ancestors.emplace_back();
+      if (i == 0) st.carry_there = s;
+      else if (i == 1) st.release = s;
+      else if (i == 2) st.grasp = s;
+      else st.carry_back[back[i - 3]] = s;
+    }
+    if (!st.carry_back.empty()) out.stowage.emplace(o, std::move(st));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> unchecked_roles(const model::Model& lib, const PlanModel& model) {
@@ -154,6 +375,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
                      const model::Instance& agent, const std::set<std::string>& written) {
   PlanModel out;
   out.plan = &plan;
+  out.planned = plan.steps.size();
   out.agent = &agent;
   planner::GroundPlan g = planner::ground(d, plan, &out.goals);
   out.steps.resize(plan.steps.size());
@@ -217,6 +439,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
   }
   auto depth = [&](int t) { return t < 0 ? 0 : out.ancestors[static_cast<std::size_t>(t)].size() + 1; };
   std::stable_sort(out.levels.begin(), out.levels.end(), [&](int a, int b) { return depth(a) > depth(b); });
+  model_stowage(d, world, agent, written, hands_needed, out);
   return out;
 }
 

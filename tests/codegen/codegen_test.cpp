@@ -266,12 +266,6 @@ TEST(English, EveryShippedProblemReadsInTheAuthorsWords) {
     for (const std::string& problem : problems) {
       for (const char* agent : {"crew-novice", "crew-expert"}) {
         auto t = translate_shipped(example, problem, "crew.aip", agent);
-        // The goal-form filter change is rejected for the crew: its plan keeps the cover in hand
-        // while the old filter goes to the trash, out of reach (docs/translation.md).
-        if (problem == "change-bfe-3") {
-          EXPECT_FALSE(t->result.accepted) << problem << " " << agent;
-          continue;
-        }
         ASSERT_TRUE(t->result.accepted) << problem << " " << agent << ": " << t->reasons();
         const std::string text = generate(*t, "english");
         const std::string what = problem + " for " + agent + ":\n" + text;

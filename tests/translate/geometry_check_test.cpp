@@ -297,6 +297,59 @@ TEST(GeometryCheck, RandomWorldsAroundAMountedArmAreAcceptedExactlyWhenEveryPosi
   EXPECT_GT(rejected, 3);
 }
 
+// A random world for a one-armed mounted arm: a lid held while a knob is turned, which one hand
+// can do only by setting the lid down at its stowage and taking it up again; the mount, the reach
+// and every point random. Accepted exactly when the lid, its place, the knob and the stowage are
+// all within reach of the shoulder; a stowage out of reach leaves the hand full.
+std::string random_set_down_world(std::mt19937& rng, double& reach, std::vector<P3>& points, P3& shoulder) {
+  std::uniform_real_distribution<double> coord(-1, 1), r(0.5, 1.2), h(0, 360);
+  reach = r(rng);
+  const P3 base{coord(rng), coord(rng), 0};
+  shoulder = {base[0], base[1], 0.5};
+  std::string text = fmt::format(R"(import "stdlib/objects"
+import "stdlib/agents"
+agent arm-x : one-arm-robot, fixed-base, parallel-gripper {{
+  payload = 5 kg   reach = {} m   force = 50 N   guarded-force = 5 N   torque = 5 Nm
+  base = ({} m, {} m, 0 m)   heading = {} deg   shoulder-height = 0.5 m
+  can {{ grasp, release, carry-to, rotate-cw }}
+}}
+)",
+                                 reach, base[0], base[1], h(rng));
+  points.clear();
+  auto near = [&] { return P3{shoulder[0] + coord(rng) * 0.9, shoulder[1] + coord(rng) * 0.9, shoulder[2] + coord(rng) * 0.4}; };
+  const P3 bench = near(), knob = near(), tray = near();
+  points = {bench, knob, tray};
+  auto point = [](const P3& p) { return fmt::format("({} m, {} m, {} m)", p[0], p[1], p[2]); };
+  text += testing::lid_and_knob(point(bench), point(knob), point(tray));
+  return text;
+}
+
+TEST(GeometryCheck, RandomWorldsForAOneArmedArmSettingALidDownAreAcceptedExactlyWhenTheStowageIsInReach) {
+  std::mt19937 rng(1415);
+  int accepted = 0, for_stowage = 0;
+  for (int round = 0; round < 60; ++round) {
+    double reach = 0;
+    std::vector<P3> points;
+    P3 shoulder{};
+    const std::string text = random_set_down_world(rng, reach, points, shoulder);
+    auto t = translate_text(text, "lid-and-knob", "arm-x");
+    bool all_in = true;
+    for (const P3& p : points) all_in = all_in && dist(p, shoulder) <= reach;
+    EXPECT_EQ(t->result.accepted, all_in) << text << t->reasons();
+    if (t->result.accepted) {
+      ++accepted;
+      EXPECT_EQ(Checker(*t).run(), "") << text;
+      EXPECT_EQ(t->result.stages.size(), 7U) << text;  // grasp, set down (2), turn, take up (2), release
+    } else if (dist(points[0], shoulder) <= reach && dist(points[1], shoulder) <= reach) {
+      // Only the stowage is out of reach: the hand is still full when the knob is turned.
+      ++for_stowage;
+      EXPECT_TRUE(t->says("self.holding = nil fails")) << text << t->reasons();
+    }
+  }
+  EXPECT_GT(accepted, 5);
+  EXPECT_GT(for_stowage, 3);
+}
+
 // A random world for a mobile two-armed agent of random reach: unrelated turns of objects at
 // random places, which it may do two at once only within its reach of each other.
 std::string random_mobile_world(std::mt19937& rng, int n) {

@@ -15,17 +15,7 @@ namespace {
 using testing::translate_text;
 using testing::Translated;
 
-// The inserted steps of the agent's plan: those past the plan's own, as `move-to(place)`.
-std::vector<std::string> inserted(const Translated& t) {
-  std::vector<std::string> out;
-  for (std::size_t i = t.planned.plan.steps.size(); i < t.result.plan.steps.size(); ++i) {
-    const planner::PlanStep& s = t.result.plan.steps[i];
-    std::string call = s.primitive ? s.primitive->name : "?";
-    for (const planner::Term& a : s.args) call += a.is_var() ? " ?" : " " + model::to_string(t.domain->constants.value(a.id));
-    out.push_back(call);
-  }
-  return out;
-}
+std::vector<std::string> inserted(const Translated& t) { return testing::inserted_steps(t); }
 
 // The stage a plan step is in, or -1.
 int stage_of(const Translated& t, int step) {

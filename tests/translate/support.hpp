@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "aip/translate/translate.hpp"
 #include "planner/load.hpp"
@@ -33,6 +34,21 @@ inline std::string carry_task(const std::string& name) {
          "  take [<, m] carry   carry [<, m] drop\n}\n";
 }
 
+/// Objects for `lid-and-knob`: a lid on the bench, held while a knob beside it is turned, with
+/// `tray` as its stowage; each argument a point as the language writes it, `(2.3 m, 0.75 m, 1 m)`.
+inline std::string lid_and_knob(const std::string& bench, const std::string& knob, const std::string& tray) {
+  return "object bench : location { coordinates = " + bench + " }\n"
+         "object tray : location { coordinates = " + tray + " }\n"
+         "object lid : physical-object { location = bench   coordinates = " + bench +
+         "   mass = 0.2 kg   grip-width = 20 mm   stow-at = tray }\n"
+         "object knob : physical-object { location = bench   coordinates = " + knob +
+         "   mass = 0.1 kg   grip-width = 20 mm }\n"
+         "task hold-and-turn() {\n"
+         "  take : grasp(lid)\n  turn : rotate-cw(knob, 90 deg)\n  drop : release(lid)\n"
+         "  take [<, m] turn\n  turn [<, m] drop\n}\n"
+         "problem lid-and-knob { perform hold-and-turn() }\n";
+}
+
 /// Loads `text` (which imports what it needs), plans `problem` and translates the plan for `agent`.
 inline std::unique_ptr<Translated> translate_text(const std::string& text, const std::string& problem,
                                                   const std::string& agent, const TranslateOptions& options = {}) {
@@ -57,6 +73,23 @@ inline std::unique_ptr<Translated> translate_shipped(const std::string& example,
                                                      const std::string& agent_file, const std::string& agent,
                                                      const TranslateOptions& options = {}) {
   return translate_text("import \"" + example + "\"\nimport \"agents/" + agent_file + "\"\n", problem, agent, options);
+}
+
+/// The steps translation inserted into the agent's plan, in the order of their stages, each as
+/// its primitive and arguments: `move-to site-b`, `carry-to lid tray`.
+inline std::vector<std::string> inserted_steps(const Translated& t) {
+  std::vector<std::string> out;
+  const std::size_t planned = t.planned.plan.steps.size();
+  for (const auto& stage : t.result.stages) {
+    for (int s : stage) {
+      if (static_cast<std::size_t>(s) < planned) continue;
+      const planner::PlanStep& step = t.result.plan.steps[static_cast<std::size_t>(s)];
+      std::string call = step.primitive ? step.primitive->name : "?";
+      for (const planner::Term& a : step.args) call += a.is_var() ? " ?" : " " + model::to_string(t.domain->constants.value(a.id));
+      out.push_back(call);
+    }
+  }
+  return out;
 }
 
 }  // namespace aip::translate::testing

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include <fmt/format.h>
@@ -150,15 +152,51 @@ TEST(Translate, SmallFastenersAreRejectedForTheGripperAndAcceptedForTheThreeFing
   EXPECT_TRUE(hand->result.accepted) << hand->reasons();
 }
 
-TEST(Translate, TheGoalFormFilterChangeCannotKeepTheCoverInHandWhileTheOldFilterGoesToTheTrash) {
-  // The planner's plan keeps the cover in hand from its removal to its refit; the old filter's
-  // trash bag is 4.15 m from the cover, beyond a crewmember's reach (docs/translation.md,
-  // "Refinement for a mobile agent"; setting the cover down is not built yet). The task form
-  // parks the cover and is accepted.
+TEST(Translate, TheGoalFormFilterChangeSetsTheCoverDownRatherThanCarryItOutOfReach) {
+  // The planner's plan keeps the cover in hand from its removal to its refit; the spares and the
+  // trash bag are metres from the cover, beyond a crewmember's reach. Translation sets the cover
+  // down at its stowage (`stow-at`, role `stowage`) and takes it up again before it goes back on
+  // (docs/translation.md, "Setting a held object down"). Without a stowage that is the rejection.
   auto crew = translate_shipped("examples/change-filter", "change-bfe-3", "crew.aip", "crew-novice");
-  EXPECT_FALSE(crew->result.accepted);
-  EXPECT_TRUE(crew->says("takes crew-novice to filter-trash-bag, but crew-novice holds bfe-cover at bfe-cover-front")) << crew->reasons();
-  EXPECT_TRUE(crew->says("4.15 m away, beyond its reach of 0.70 m")) << crew->reasons();
+  ASSERT_TRUE(crew->result.accepted) << crew->reasons();
+  const AgentPlan& r = crew->result;
+  auto call = [&](int s) { return planner::call_text(*crew->domain, r.plan, r.plan.steps[static_cast<std::size_t>(s)]); };
+  auto stage_of = [&](const std::string& text) {
+    for (std::size_t k = 0; k < r.stages.size(); ++k) {
+      for (int s : r.stages[k]) {
+        if (call(s) == text) return static_cast<int>(k);
+      }
+    }
+    return -1;
+  };
+  const int set_down = stage_of("carry-to(bfe-cover, bfe-cover-park)");
+  const int pull = stage_of("pull(bfe-cover, 0.1 m)");
+  const int back = stage_of("carry-to(bfe-cover, bfe-cover-front)");
+  const int push = stage_of("push(bfe-cover, 0.1 m)");
+  ASSERT_GE(set_down, 0);
+  ASSERT_GE(back, 0);
+  EXPECT_LT(pull, set_down);
+  EXPECT_LT(set_down, back);
+  EXPECT_LT(back, push);
+  // The inserted steps are steps of the agent's plan, named after the plan's own.
+  int inserted = 0;
+  for (std::size_t s = crew->planned.plan.steps.size(); s < r.plan.steps.size(); ++s) {
+    ++inserted;
+    EXPECT_NE(r.plan.steps[s].name.find('-'), std::string::npos);
+    EXPECT_GE(r.span[s].first, 0) << r.plan.steps[s].name;
+  }
+  EXPECT_GE(inserted, 4);  // carry there, release, grasp, carry back (and the moves)
+
+  // The same world with no stowage for the cover: nothing to set it down at.
+  std::ifstream in(std::string(AIP_SOURCE_DIR) + "/examples/change-filter.aip");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string line = "  stow-at = bfe-cover-park\n";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, line.size());
+  auto none = translate_text(text + "\nimport \"agents/crew.aip\"\n", "change-bfe-3", "crew-novice");
+  EXPECT_FALSE(none->result.accepted);
+  EXPECT_TRUE(none->says("but crew-novice holds bfe-cover at bfe-cover-front")) << none->reasons();
   auto by_task = translate_shipped("examples/change-filter", "change-bfe-3-by-task", "crew.aip", "crew-novice");
   EXPECT_TRUE(by_task->result.accepted) << by_task->reasons();
 }
@@ -340,7 +378,7 @@ TEST(Translate, EveryShippedAgentOnEveryShippedProblemGetsAVerdictWithAReason) {
       {"examples/replace-pcb", "replace-boards-2-and-7", every},
       {"examples/replace-pump", "replace-pump-27", {"crew-novice", "crew-expert", "simulator"}},
       {"examples/replace-pump", "replace-pump-27-by-task", {"crew-novice", "crew-expert", "simulator"}},
-      {"examples/change-filter", "change-bfe-3", {"simulator"}},  // the cover kept in hand out of reach
+      {"examples/change-filter", "change-bfe-3", {"crew-novice", "crew-expert", "simulator"}},  // the cover set down
       {"examples/change-filter", "change-bfe-3-by-task", {"crew-novice", "crew-expert", "simulator"}},
       {"examples/swap-oru", "swap-mbsu-1", {"crew-novice", "crew-expert", "simulator"}},
       {"examples/swap-oru", "swap-mbsu-1-by-task", {"crew-novice", "crew-expert", "simulator"}}};

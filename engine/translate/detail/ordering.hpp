@@ -37,6 +37,10 @@ struct Progress {
   Overlay world;
   Ordering stages;
   std::vector<std::optional<Arrival>> arrivals;  ///< per stage
+  std::vector<std::vector<Inserted>> inserted;   ///< per stage: the steps inserted before it
+  /// The objects translation has set down at their stowage, each with the place it is taken
+  /// back to before the next step on it (docs/translation.md, "Setting a held object down").
+  std::map<planner::ConstId, planner::ConstId> stowed;
   std::size_t done = 0;
 };
 
@@ -45,6 +49,7 @@ struct Undo {
   std::vector<int> stage;
   std::vector<std::pair<int, std::pair<int, int>>> spans;
   std::vector<std::pair<planner::ConstId, std::optional<int>>> last_arms;
+  std::vector<std::pair<planner::ConstId, std::optional<planner::ConstId>>> stowed;
   std::size_t journal = 0;
 };
 
@@ -96,9 +101,18 @@ class OrderingSearch {
   /// No ordering: the failures that got furthest become the rejections.
   void reject(AgentPlan& out);
 
+  /// Whether a second search may set held objects down (the agent can set one down that the
+  /// plan acts on), and the switch to it: the first search inserts only moves, so a plan that
+  /// needs no set-down keeps the ordering it has without them. Forgets the failures seen.
+  [[nodiscard]] bool may_set_down() const { return !set_down_ && !m_.stowage.empty(); }
+  void allow_set_down();
+
  private:
-  void insert_moves(const Progress& p, AgentPlan& out) const;
-  [[nodiscard]] std::optional<Failure> check_moves(const Progress& p, const std::vector<int>& steps, StageDraft& d) const;
+  void insert_steps(const Progress& p, AgentPlan& out, std::vector<std::vector<std::vector<StateWrite>>>& inserted) const;
+  [[nodiscard]] std::optional<Failure> check_moves(const Overlay& world, const std::vector<int>& steps, StageDraft& d) const;
+  [[nodiscard]] std::optional<Failure> check_world(const Progress& p, const std::vector<int>& steps,
+                                                   const std::vector<planner::ConstId>& set_down, StageDraft& d) const;
+  [[nodiscard]] std::optional<Failure> check_with_stowage(const Progress& p, const std::vector<int>& steps, StageDraft& d) const;
   // True if `y` cannot be in a later stage than `x`.
   [[nodiscard]] bool cannot_follow(int x, int y) const;
 
@@ -113,6 +127,7 @@ class OrderingSearch {
   std::size_t deepest_ = 0;
   std::vector<Failure> failures_;
   std::vector<Failure> simultaneous_;
+  bool set_down_ = false;
 };
 
 /// Records that a limit stopped the search, as a rejection of kind `limit`.

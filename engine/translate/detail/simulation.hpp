@@ -74,6 +74,17 @@ struct Failure {
   static Failure not_ready(int step = -1) { return {Rejection::Kind::functional, step, -1, {}, nullptr, false}; }
 };
 
+/// A step translation inserts before a stage (a set-down's carry and release, a take-up's grasp
+/// and carry back: docs/translation.md, "Setting a held object down"), as its check found it.
+struct Inserted {
+  int step = -1;  ///< a step of `PlanModel::inserted`, by its index in the model
+  std::vector<int> arms;
+  Writes writes;
+  /// As for a stage: the place a mobile agent goes to before it, and whether that is a move.
+  std::optional<planner::ConstId> arrival;
+  bool move = false;
+};
+
 /// A stage as its check found it: per step, the arms it is done with and what it writes.
 struct StageDraft {
   std::vector<std::vector<int>> arms;
@@ -83,6 +94,10 @@ struct StageDraft {
   /// the agent's starting place unknown).
   std::optional<planner::ConstId> arrival;
   bool move = false;
+  /// The steps inserted before it, in order, and the objects they set down (with the place each
+  /// is taken back to) or take up again (nullopt).
+  std::vector<Inserted> inserted;
+  std::vector<std::pair<planner::ConstId, std::optional<planner::ConstId>>> stowing;
 };
 
 /// The agent's plan simulated over the world. Every check reads the world as a stage starts.
@@ -118,6 +133,15 @@ class Simulation {
   [[nodiscard]] std::optional<Failure> keeps_hold(const Overlay& world, planner::ConstId to, int mover, int before,
                                                   const std::vector<planner::ConstId>& carried) const;
 
+  /// What the agent's arms hold in `world`, each object once.
+  [[nodiscard]] std::vector<planner::ConstId> held(const Overlay& world) const;
+
+  /// Where object `o` is in `world` (its `location`), if that is a place.
+  [[nodiscard]] std::optional<planner::ConstId> place_of_object(const Overlay& world, planner::ConstId o) const;
+
+  /// An object or value as failures name it.
+  [[nodiscard]] std::string value_text(std::optional<planner::ConstId> v) const;
+
   /// Whether the agent works from place `at` on something at place `on`: the same place, or
   /// their points within its reach of each other.
   [[nodiscard]] bool within_reach(planner::ConstId at, planner::ConstId on) const;
@@ -139,7 +163,7 @@ class Simulation {
   [[nodiscard]] std::optional<planner::ConstId> view_path(const View& v, const RootedPath& p, std::size_t count,
                                                           int arm) const;
   [[nodiscard]] std::string fluent_text(const planner::Fluent& f) const;
-  [[nodiscard]] std::string value_text(std::optional<planner::ConstId> v) const;
+  [[nodiscard]] planner::Fluent holding_fluent(int arm) const;
 
   [[nodiscard]] std::optional<double> distance(planner::ConstId a, planner::ConstId b) const;
   [[nodiscard]] std::string distance_text(planner::ConstId a, planner::ConstId b) const;

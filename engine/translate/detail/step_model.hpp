@@ -3,6 +3,7 @@
 // Internal to engine/translate: the headers of detail/ are not part of the public API.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -44,6 +45,19 @@ struct StepModel {
   std::optional<planner::ConstId> patient;  ///< the object it acts on (its first argument), if bound
 };
 
+/// What translation may insert to set a held object down at its stowage and take it up again
+/// (docs/translation.md, "Setting a held object down"): the agent's own carry, release and
+/// grasp on that object, as steps of `PlanModel::inserted`.
+struct Stowage {
+  planner::ConstId place = 0;  ///< where it is set down: the object's value for role `stowage`
+  int carry_there = -1;        ///< carry(O, place)
+  int release = -1;            ///< release(O)
+  int grasp = -1;              ///< grasp(O), at the stowage
+  /// Per place it may have been set down from (where it was, or where a step of the plan puts
+  /// it): the carry that takes it back there.
+  std::map<planner::ConstId, int> carry_back;
+};
+
 /// The plan and the agent as the simulation and both methods read them. Built once by
 /// `model_plan`; nothing changes it afterwards.
 struct PlanModel {
@@ -72,8 +86,21 @@ struct PlanModel {
   const model::Primitive* move = nullptr;
   /// Per object that has parts: its parts at any depth. A part goes where its whole is carried.
   std::unordered_map<planner::ConstId, std::vector<planner::ConstId>> parts;
+  /// Steps translation may insert, not of the plan: step `planned + i` is
+  /// `inserted[i]`, modelled in `steps` after the plan's own, with no ancestors. Each has
+  /// constant arguments and ground conditions and effects.
+  std::vector<planner::PlanStep> inserted;
+  /// Per object the plan acts on that has a stowage the agent can set it down at.
+  std::unordered_map<planner::ConstId, Stowage> stowage;
 
-  [[nodiscard]] const planner::PlanStep& step(int s) const { return plan->steps[static_cast<std::size_t>(s)]; }
+  /// The plan's steps as it was modelled (the agent's plan that `plan` points at grows by the
+  /// steps translation inserts once an ordering is accepted).
+  std::size_t planned = 0;
+
+  [[nodiscard]] bool is_inserted(int s) const { return static_cast<std::size_t>(s) >= planned; }
+  [[nodiscard]] const planner::PlanStep& step(int s) const {
+    return static_cast<std::size_t>(s) < planned ? plan->steps[static_cast<std::size_t>(s)] : inserted[static_cast<std::size_t>(s) - planned];
+  }
   [[nodiscard]] const StepModel& of(int s) const { return steps[static_cast<std::size_t>(s)]; }
   [[nodiscard]] bool is_primitive(int s) const { return step(s).primitive != nullptr; }
   /// The subtasks of `parent` (-1: the top steps).
