@@ -35,6 +35,7 @@ constexpr std::array<RoleInfo, role_count> infos{{
     {"action-time", Type::Kind::quantity, Dimension::time, "a time"},
     {"approach-direction", Type::Kind::symbol, Dimension::none, "a symbol"},
     {"stowage", Type::Kind::object, Dimension::none, "an object (a place)"},
+    {"size", Type::Kind::quantity, Dimension::length, "a length"},
 }};
 
 const RoleInfo& info(Role r) { return infos[static_cast<std::size_t>(r)]; }

@@ -41,8 +41,9 @@ enum class Role : std::uint8_t {
   action_time,      ///< time: how long one action takes the agent, on average
   approach_direction,  ///< symbol: the side a thing opens toward, the one a hand comes from
   stowage,          ///< object: the place a thing may be set down at while it is not worked on
+  size,             ///< length: a thing's largest dimension, the simulator draws it by
 };
-inline constexpr std::size_t role_count = 20;
+inline constexpr std::size_t role_count = 21;
 
 /// `hands-needed`: the name a role is written with.
 [[nodiscard]] std::string_view role_name(Role r);

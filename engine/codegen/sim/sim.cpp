@@ -137,7 +137,7 @@ class Stream {
       };
       const model::Value* at = model::role_value(in_.domain.model, *o, model::Role::coordinates);
       x["coordinates"] = at && at->kind == model::Value::Kind::position ? position_json(at->position) : Json(nullptr);
-      const model::Value* size = value("size");
+      const model::Value* size = model::role_value(in_.domain.model, *o, model::Role::size);
       x["size"] = size && size->kind == model::Value::Kind::quantity ? Json(size->quantity.si) : Json(nullptr);
       const model::Value* parent = value("parent");
       x["parent"] = parent && parent->kind == model::Value::Kind::object ? Json(parent->object->name) : Json(nullptr);
