@@ -26,6 +26,25 @@ Domain::Domain(const model::Model& m) : model(m) {
   for (const model::Characteristic& c : m.characteristics) {
     for (const model::Property& p : c.own_properties) declaring_[p.name].push_back(&c);
   }
+  // Every object's parts at any depth; a guard bounds a cycle analysis would have reported.
+  for (const model::Instance& whole : m.instances) {
+    std::vector<const model::Instance*> todo{&whole}, found;
+    for (std::size_t guard = 0; !todo.empty() && guard < 100'000; ++guard) {
+      const model::Instance* x = todo.back();
+      todo.pop_back();
+      auto it = x->values.find("parts");
+      if (it == x->values.end() || it->second.kind != model::Value::Kind::set) continue;
+      for (const model::Value& v : it->second.items) {
+        if (v.kind != model::Value::Kind::object || !v.object || v.object == &whole) continue;
+        if (std::find(found.begin(), found.end(), v.object) != found.end()) continue;
+        found.push_back(v.object);
+        todo.push_back(v.object);
+      }
+    }
+    if (found.empty()) continue;
+    std::vector<ConstId>& into = parts_[constants.object(&whole)];
+    for (const model::Instance* f : found) into.push_back(constants.object(f));
+  }
 }
 
 const std::vector<const model::Characteristic*>& Domain::declaring(std::string_view attr) const {

@@ -33,8 +33,13 @@ class Domain {
   /// The characteristics that declare a property of this name (its own declarations).
   [[nodiscard]] const std::vector<const model::Characteristic*>& declaring(std::string_view attr) const;
 
+  /// Per object that has parts (the language's `parts`), its parts at any depth, each once:
+  /// what goes where the whole is carried. Found once, with the domain.
+  [[nodiscard]] const std::unordered_map<ConstId, std::vector<ConstId>>& parts() const { return parts_; }
+
  private:
   std::unordered_map<std::string, std::vector<const model::Characteristic*>> declaring_;
+  std::unordered_map<ConstId, std::vector<ConstId>> parts_;
 };
 
 struct VarInfo {

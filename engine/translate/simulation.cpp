@@ -302,7 +302,7 @@ std::string Simulation::distance_text(ConstId a, ConstId b) const {
 }
 
 void Simulation::carry_parts(const Overlay& world, Writes& out) const {
-  if (m_.parts.empty() || !m_.location) return;
+  if (!m_.parts || m_.parts->empty() || !m_.location) return;
   auto written = [&](const Fluent& f) {
     return std::any_of(out.begin(), out.end(), [&](const auto& w) { return w.first == f; });
   };
@@ -311,8 +311,8 @@ void Simulation::carry_parts(const Overlay& world, Writes& out) const {
     const Fluent f = out[i].first;
     const ConstId value = out[i].second;
     if (f.args.size() != 1 || f.args[0].is_var()) continue;
-    auto it = m_.parts.find(f.args[0].id);
-    if (it == m_.parts.end()) continue;
+    auto it = m_.parts->find(f.args[0].id);
+    if (it == m_.parts->end()) continue;
     if (f.attr == *m_.location) {
       for (ConstId part : it->second) {
         const Fluent g{f.attr, {Term::constant(part)}};

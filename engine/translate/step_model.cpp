@@ -104,32 +104,6 @@ const model::Primitive* own_move(const model::Model& m, const model::Instance& a
   return nullptr;
 }
 
-// Every object's parts at any depth, for the objects that have some (`parts`, the language's own
-// part-whole relation): a guard bounds a cycle sema would have reported.
-std::unordered_map<ConstId, std::vector<ConstId>> parts_of(planner::Domain& d) {
-  std::unordered_map<ConstId, std::vector<ConstId>> out;
-  for (const model::Instance& whole : d.model.instances) {
-    const model::Instance* o = &whole;
-    std::vector<const model::Instance*> todo{o}, found;
-    for (std::size_t guard = 0; !todo.empty() && guard < 100'000; ++guard) {
-      const model::Instance* x = todo.back();
-      todo.pop_back();
-      auto it = x->values.find("parts");
-      if (it == x->values.end() || it->second.kind != model::Value::Kind::set) continue;
-      for (const model::Value& v : it->second.items) {
-        if (v.kind != model::Value::Kind::object || !v.object || v.object == o) continue;
-        if (std::find(found.begin(), found.end(), v.object) != found.end()) continue;
-        found.push_back(v.object);
-        todo.push_back(v.object);
-      }
-    }
-    if (found.empty()) continue;
-    std::vector<ConstId>& into = out[d.constants.object(o)];
-    for (const model::Instance* f : found) into.push_back(d.constants.object(f));
-  }
-  return out;
-}
-
 // The agent's own primitives for setting an object down and taking it up, found from its
 // constraints (stdlib `arm`), never by name: a grasp of one object makes `holding` that object;
 // a release of one object it holds makes `holding` nil; a carry of an object it holds to a place
@@ -400,7 +374,7 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
   out.holding = role(model::Role::holding);
   out.self = self;
   out.move = own_move(d.model, agent);
-  if (out.location) out.parts = parts_of(d);
+  if (out.location) out.parts = &d.parts();
   if (const model::Value* r = model::role_value(d.model, agent, model::Role::reach); r && r->kind == model::Value::Kind::quantity) {
     out.reach = r->quantity.si;
   }

@@ -84,8 +84,9 @@ struct PlanModel {
   /// agent's `location`. Null for a mounted agent, or one that cannot move itself; translation
   /// then inserts no moves.
   const model::Primitive* move = nullptr;
-  /// Per object that has parts: its parts at any depth. A part goes where its whole is carried.
-  std::unordered_map<planner::ConstId, std::vector<planner::ConstId>> parts;
+  /// Per object that has parts: its parts at any depth (`Domain::parts`; null without role
+  /// `location`). A part goes where its whole is carried.
+  const std::unordered_map<planner::ConstId, std::vector<planner::ConstId>>* parts = nullptr;
   /// Steps translation may insert, not of the plan: step `planned + i` is
   /// `inserted[i]`, modelled in `steps` after the plan's own, with no ancestors. Each has
   /// constant arguments and ground conditions and effects.
