@@ -36,6 +36,7 @@ constexpr std::array<RoleInfo, role_count> infos{{
     {"approach-direction", Type::Kind::symbol, Dimension::none, "a symbol"},
     {"stowage", Type::Kind::object, Dimension::none, "an object (a place)"},
     {"size", Type::Kind::quantity, Dimension::length, "a length"},
+    {"seated-in", Type::Kind::object, Dimension::none, "an object (a mount)"},
 }};
 
 const RoleInfo& info(Role r) { return infos[static_cast<std::size_t>(r)]; }

@@ -42,8 +42,9 @@ enum class Role : std::uint8_t {
   approach_direction,  ///< symbol: the side a thing opens toward, the one a hand comes from
   stowage,          ///< object: the place a thing may be set down at while it is not worked on
   size,             ///< length: a thing's largest dimension, the simulator draws it by
+  seated_in,        ///< object: the mount a thing is seated in, nil when out (what a procedure installs)
 };
-inline constexpr std::size_t role_count = 21;
+inline constexpr std::size_t role_count = 22;
 
 /// `hands-needed`: the name a role is written with.
 [[nodiscard]] std::string_view role_name(Role r);

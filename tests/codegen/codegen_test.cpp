@@ -118,6 +118,28 @@ TEST(English, HasTheHeaderOfACrewProcedure) {
   EXPECT_NE(text.find("√ The laboratory low-temperature loop is powered off"), std::string::npos) << text;
 }
 
+// PARTS lists what the crewmember brings: the spare, never the unit in its mount that goes out.
+TEST(English, PartsListTheSparesNotTheUnitsTheyReplace) {
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases{
+      {"examples/replace-pcb", "replace-board-7", "spare board, P/N AVB-0042", "The failed board"},
+      {"examples/replace-pcb", "replace-board-7-by-task", "spare board, P/N AVB-0042", "The failed board"},
+      {"examples/replace-pump", "replace-pump-27", "The spare pump, P/N", "The failed pump,"},
+      {"examples/change-filter", "change-bfe-3", "The spare bacteria filter, P/N BFE", "The used bacteria filter"},
+      {"examples/change-filter", "change-bfe-3-by-task", "The spare bacteria filter, P/N BFE", "The used bacteria filter"},
+      {"examples/swap-oru", "swap-mbsu-1", "The spare MBSU, P/N MBSU", "The failed MBSU,"}};
+  for (const auto& [example, problem, spare, failed] : cases) {
+    auto t = translate_shipped(example, problem, "crew.aip", "crew-novice");
+    ASSERT_TRUE(t->result.accepted) << problem << ": " << t->reasons();
+    const std::string text = generate(*t, "english");
+    const std::size_t from = text.find("PARTS:\n"), to = text.find("TOOLS AND MATERIALS:");
+    ASSERT_NE(from, std::string::npos);
+    ASSERT_NE(to, std::string::npos);
+    const std::string parts = text.substr(from, to - from);
+    EXPECT_NE(parts.find(spare), std::string::npos) << problem << "\n" << parts;
+    EXPECT_EQ(parts.find(failed), std::string::npos) << problem << "\n" << parts;
+  }
+}
+
 TEST(English, StatesTheModelsHazardsRightBeforeTheStepTheyConcern) {
   auto t = translate_shipped("examples/replace-pcb", "replace-board-7", "puma-560.aip", "puma-560");
   ASSERT_TRUE(t->result.accepted);

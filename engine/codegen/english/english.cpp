@@ -453,6 +453,17 @@ class English {
     return fmt::format("{:g} minutes ({} actions at {} each)", minutes, in_.translation->stages.size(), spoken_value(*t));
   }
 
+  // Whether `o` is a part the procedure brings: not seated in a mount (role `seated-in`) as the
+  // procedure starts. The unit it replaces is in its mount then, and goes out; the spare comes
+  // from its stowage. Read from the world as it starts, so a spare a variable of the procedure
+  // stands for (bound at translation) counts as one named by the procedure. Without the role,
+  // everything with a part number counts.
+  bool brought(const model::Instance& o) const {
+    if (!d_.model.role(model::Role::seated_in)) return true;
+    const model::Value* seat = model::role_value(d_.model, o, model::Role::seated_in);
+    return !seat || seat->kind != model::Value::Kind::object || !seat->object;
+  }
+
   std::string header() {
     std::string title = objective();
     if (!in_.problem.perform) {
@@ -466,7 +477,7 @@ class English {
     out += "DURATION:\n  " + duration() + "\n";
     out += fmt::format("CREW:\n  1 ({}: {})\n", expert_ ? "expert" : "novice",
                        expert_ ? "each task as one step" : "every action as a step");
-    // Parts: what the procedure handles that has a part number; tools: what drives what it turns.
+    // Parts: what the procedure brings that has a part number; tools: what drives what it turns.
     std::string parts;
     std::vector<std::pair<std::string, std::vector<std::string>>> tools;  // a tool as set, and what it turns
     std::set<const model::Instance*> seen;
@@ -475,7 +486,7 @@ class English {
         for (const model::Instance* o : objects(s)) {
           if (o->is_agent || !seen.insert(o).second) continue;
           const model::Value* pn = model::role_value(d_.model, *o, model::Role::part_number);
-          if (pn && pn->kind == model::Value::Kind::string && !pn->text.empty()) {
+          if (pn && pn->kind == model::Value::Kind::string && !pn->text.empty() && brought(*o)) {
             std::string where;
             const model::Value* at = model::role_value(d_.model, *o, model::Role::location);
             if (at && at->kind == model::Value::Kind::object && at->object) where = ", at " + display(*at->object);
