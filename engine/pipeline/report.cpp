@@ -51,7 +51,9 @@ void report_plan_failure(diag::DiagnosticEngine& diags, const Planned& planned) 
   const planner::PlanResult& r = planned.result;
   const model::Problem& problem = *planned.problem;
   if (r.status == planner::PlanResult::Status::limit) {
-    auto b = diags.report(diag::DiagId::plan_limit, problem.where, problem.name, r.limit, r.open);
+    // A partial plan with nothing open is no measure of how near it came: then the limit alone.
+    auto b = r.open > 0 ? diags.report(diag::DiagId::plan_limit, problem.where, problem.name, r.limit, r.open)
+                        : diags.report(diag::DiagId::plan_limit_no_partial, problem.where, problem.name, r.limit);
     if (!r.failure.empty()) b.note(diag::DiagId::note_nearest_failure, r.failure_where, r.failure);
   } else if (r.status == planner::PlanResult::Status::no_plan) {
     // At the condition that could not be achieved when the planner knows it (a goal condition,

@@ -286,7 +286,7 @@ void model_stowage(planner::Domain& d, const planner::World& world, const model:
       }
     }
     std::vector<std::pair<planner::PlanStep, StepModel>> made;
-    auto make = [&](const model::Primitive& prim, std::vector<ConstId> args) {
+    auto make = [&](const model::Primitive& prim, const std::vector<ConstId>& args) {
       auto s = insertable(d, world, agent, out.self, prim, args, written, out.per_arm, hands_needed, out.capacity);
       if (s) made.push_back(std::move(*s));
       return s.has_value();

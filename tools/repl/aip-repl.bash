@@ -7,9 +7,10 @@ _aip_repl() {
     prev=${COMP_WORDS[COMP_CWORD - 1]}
     case $prev in
         -I | --include) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-        --max-nodes | --timeout | --max-input-bytes | --max-network-nodes) return ;;
+        --max-nodes | --timeout | --max-input-bytes | --max-network-nodes | --max-steps | --max-declarations | \
+        --max-files | --max-ancestors) return ;;
     esac
-    COMPREPLY=($(compgen -W '-h --help --max-nodes --timeout --max-input-bytes --max-network-nodes --no-history
-        -I --include --version' -- "$cur"))
+    COMPREPLY=($(compgen -W '-h --help --max-nodes --timeout --max-input-bytes --max-network-nodes --max-steps
+        --max-declarations --max-files --max-ancestors --no-history -I --include --version' -- "$cur"))
 }
 complete -o filenames -F _aip_repl aip-repl

@@ -54,6 +54,10 @@ struct Flags {
   std::chrono::milliseconds timeout{0};
   std::size_t max_input_bytes = aip::repl::SessionOptions{}.max_input_bytes;
   std::size_t max_network_nodes = aip::repl::SessionOptions{}.max_network_nodes;
+  std::size_t max_steps = aip::repl::SessionOptions{}.max_steps;
+  std::size_t max_declarations = aip::repl::SessionOptions{}.max_declarations;
+  std::size_t max_files = aip::repl::SessionOptions{}.max_files;
+  std::size_t max_ancestors = aip::repl::SessionOptions{}.max_ancestors;
   bool no_history = false;
 };
 
@@ -105,6 +109,11 @@ int main(int argc, char** argv) {
   count("--max-input-bytes", flags.max_input_bytes, std::numeric_limits<std::uint32_t>::max(),
         "larger files are not loaded");
   count("--max-network-nodes", flags.max_network_nodes, 1U << 20U, "networks with more nodes are not loaded");
+  count("--max-steps", flags.max_steps, 1U << 16U, "most steps of a plan and nodes of one task's expansion, at most 65536");
+  const std::uint64_t most = std::numeric_limits<std::uint32_t>::max();
+  count("--max-declarations", flags.max_declarations, most, "most declarations, members and conditions loaded .aip files may hold");
+  count("--max-files", flags.max_files, most, "most .aip files one load or plan reads, imports included");
+  count("--max-ancestors", flags.max_ancestors, most, "most ancestors one characteristic may have");
   app.add_flag("--no-history", flags.no_history, "do not read or write ~/.aip_history");
   std::vector<std::string> include_dirs;
   app.add_option("-I,--include", include_dirs, "add DIR to the folders searched for imports of .aip files")
@@ -129,6 +138,10 @@ int main(int argc, char** argv) {
   if (interactive) options.limits.cancel = &aip::repl::LineEditor::interrupt_flag();  // Ctrl-C stops a command
   options.max_input_bytes = flags.max_input_bytes;
   options.max_network_nodes = flags.max_network_nodes;
+  options.max_steps = flags.max_steps;
+  options.max_declarations = flags.max_declarations;
+  options.max_files = flags.max_files;
+  options.max_ancestors = flags.max_ancestors;
   options.include_dirs = include_dirs;
   options.data_root = aip::support::data_root();
   options.style.positions = !interactive;

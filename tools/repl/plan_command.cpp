@@ -32,8 +32,12 @@ void run_plan(Session& s, const Invocation& inv) {
     return;
   }
   const planner::PlanResult& r = c.plan(*problem).result;
+  if (r.status == planner::PlanResult::Status::limit) {  // stopped by a limit: not shown to have no plan
+    s.report(diag::DiagId::plan_limit_no_partial, name.range, name.text, r.limit);
+    return;
+  }
   if (r.status != planner::PlanResult::Status::found) {
-    s.report(diag::DiagId::plan_none, name.range, name.text, r.limit.empty() ? r.failure : r.limit);
+    s.report(diag::DiagId::plan_none, name.range, name.text, r.failure);
     return;
   }
   // The plan's relations between its steps (the initial state and the goal left out) become

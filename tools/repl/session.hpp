@@ -27,6 +27,13 @@ struct SessionOptions {
   temporal::SearchLimits limits;
   std::size_t max_input_bytes = std::size_t{64} << 20U;  ///< larger files are not loaded
   std::size_t max_network_nodes = 4096;                  ///< larger networks are not loaded
+  /// As aipc's: `plan` keeps plans and expansions within `max_steps` steps; `load FILE.aip` and
+  /// `plan` read at most `max_files` files holding at most `max_declarations` declarations, and
+  /// no characteristic with more than `max_ancestors` ancestors.
+  std::size_t max_steps = planner::PlannerLimits{}.max_steps;
+  std::size_t max_declarations = model::SemaOptions{}.max_declarations;
+  std::size_t max_files = model::SemaOptions{}.max_files;
+  std::size_t max_ancestors = model::SemaOptions{}.max_ancestors;
   ReportStyle style;
   std::string input_name = "<stdin>";  ///< names session lines in diagnostics
   std::vector<std::string> include_dirs;  ///< -I DIR: where `load FILE.aip` finds imports
@@ -43,11 +50,15 @@ class Session {
     pipeline::Options o;
     o.sema.include_dirs = options.include_dirs;
     o.sema.max_input_bytes = options.max_input_bytes;
+    o.sema.max_declarations = options.max_declarations;
+    o.sema.max_files = options.max_files;
+    o.sema.max_ancestors = options.max_ancestors;
     o.sema.temporal_limits = options.limits;
     o.data_root = options.data_root;
     o.sema.cancel = options.limits.cancel;  // Ctrl-C stops reading, analysis and planning too
     o.planner = planner::PlannerLimits{};
     o.planner.timeout = options.limits.timeout;
+    o.planner.max_steps = options.max_steps;
     o.planner.cancel = options.limits.cancel;
     return o;
   }

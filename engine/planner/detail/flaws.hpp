@@ -53,6 +53,9 @@ class Flaws {
   bool apply(const Flaw& f, const Choice& c);
   /// Lists the insertions of operators for open condition `i` (the `insertions` placeholder).
   void add_insertions(std::size_t i, std::vector<Choice>& out);
+  /// True once an insertion was refused because the plan would exceed the step limit: a search
+  /// that then runs out of choices has not shown there is no plan.
+  [[nodiscard]] bool hit_step_limit() const { return hit_step_limit_; }
 
   /// The effect of the threat's step that may defeat its link, or -1.
   [[nodiscard]] int threat_effect(const Threat& th) const;
@@ -90,6 +93,7 @@ class Flaws {
   PartialPlan& plan_;
   Library& lib_;
   std::size_t max_steps_;
+  bool hit_step_limit_ = false;
 };
 
 }  // namespace aip::planner::detail

@@ -276,7 +276,10 @@ bool Flaws::apply_open(std::size_t i, const Choice& c) {
     }
     case Choice::Kind::insert: {
       const int first = plan_.add_expansion(c.op->exp, static_cast<int>(plan_.links().size()), max_steps_, changed);
-      if (first < 0) return false;
+      if (first < 0) {
+        hit_step_limit_ = true;
+        return false;
+      }
       const auto [node, eff] = c.op->mains[static_cast<std::size_t>(c.op_main)];
       return establish(first + node, eff);
     }

@@ -194,6 +194,12 @@ PlanResult::Status Search::search(PlanResult& out) {
       report_failure(nearest_failure_);
       return PlanResult::Status::limit;
     }
+    if (!applied && flaws_.hit_step_limit()) {  // some way was cut off by the step limit, not shown to fail
+      out.limit = fmt::format("the step limit ({} steps) was reached: a plan would need more steps", limits_.max_steps);
+      out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
+      report_failure(nearest_failure_);
+      return PlanResult::Status::limit;
+    }
     if (!applied) {
       out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
       report_failure(nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_);
