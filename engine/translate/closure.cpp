@@ -1,6 +1,8 @@
 // The closure method (§3.2): every primitive related to every other, then a breadth-first
 // enumeration of every viable ordering, stage by stage, within the limits; the agent-dependent
 // network keeps between primitives what some viable ordering realises.
+#include <chrono>
+#include <cstdint>
 #include <deque>
 
 #include <fmt/format.h>
@@ -73,9 +75,27 @@ void breadth_first(OrderingSearch& search, const TranslateLimits& limits, const 
   const std::size_t n = primitives.size();
   std::vector<Relation> union_rel(n * n, Relation::empty());
   std::optional<Progress> first;  // the first viable ordering: the schedule
+  // Stopping releases the frontier, tens of thousands of partial orderings, which takes a tenth
+  // of the time spent building them: the deadline is read that much early. What releasing one
+  // costs is measured on the partial orderings the search is done with, one in 16.
+  using Clock = std::chrono::steady_clock;
+  std::optional<Progress> done_with;
+  std::chrono::nanoseconds release_sum{0};
+  std::size_t popped = 0, timed = 0;
+  auto release_ahead = [&] {
+    return timed == 0 ? std::chrono::nanoseconds{0}
+                      : release_sum / static_cast<std::int64_t>(timed) * static_cast<std::int64_t>(frontier.size());
+  };
   while (!frontier.empty()) {
-    Progress p = std::move(frontier.front());
+    if (done_with && ++popped % 16 == 0) {
+      const auto t0 = Clock::now();
+      done_with.reset();
+      release_sum += Clock::now() - t0;
+      ++timed;
+    }
+    done_with.emplace(std::move(frontier.front()));
     frontier.pop_front();
+    Progress& p = *done_with;
     if (p.done == n) {
       if (auto g = search.goal_holds(p)) {
         search.note_failure(p, *g);
@@ -100,7 +120,7 @@ void breadth_first(OrderingSearch& search, const TranslateLimits& limits, const 
         frontier.clear();
         break;
       }
-      if (auto why = deadline.passed()) {
+      if (auto why = deadline.passed(release_ahead())) {
         limit_reached(out, std::move(*why));
         frontier.clear();
         break;

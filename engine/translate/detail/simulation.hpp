@@ -4,6 +4,7 @@
 // Internal to engine/translate: the headers of detail/ are not part of the public API.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -26,38 +27,90 @@ struct Write {
 using Journal = std::vector<std::pair<planner::Fluent, std::optional<Write>>>;
 
 /// The world as a translation simulates it: the initial state and the writes of the steps done.
+/// The closure method keeps one per partial ordering (tens of thousands at once), so a write is
+/// keyed by a fluent packed into plain integers (an attribute of at most two arguments, as every
+/// fluent of a translation is) rather than by a `Fluent` and its argument vector: one allocation
+/// per write instead of two, which is what releasing them all costs when a search stops.
 class Overlay {
  public:
   explicit Overlay(const planner::State& base) : base_(&base) {}
   [[nodiscard]] std::optional<planner::ConstId> get(const planner::Fluent& f) const {
-    if (auto it = writes_.find(f); it != writes_.end()) return it->second.value;
+    if (const Write* w = find(f)) return w->value;
     return base_->get(f);
   }
   /// The step that last wrote `f`, or -1 if its value is the initial state's.
   [[nodiscard]] int writer(const planner::Fluent& f) const {
-    auto it = writes_.find(f);
-    return it == writes_.end() ? -1 : it->second.writer;
+    const Write* w = find(f);
+    return w ? w->writer : -1;
   }
   /// Sets `f`; with a journal, the old write is kept for undo.
   void set(const planner::Fluent& f, Write w, Journal* journal) {
-    auto it = writes_.find(f);
-    if (journal) journal->emplace_back(f, it == writes_.end() ? std::nullopt : std::optional<Write>(it->second));
-    if (it == writes_.end()) writes_.emplace(f, w);
-    else it->second = w;
+    if (journal) {
+      const Write* old = find(f);
+      journal->emplace_back(f, old ? std::optional<Write>(*old) : std::nullopt);
+    }
+    if (const std::optional<Key> k = key(f)) packed_[*k] = w;
+    else other_[f] = w;
   }
   /// Undoes the sets journalled after `mark`.
   void undo(Journal& journal, std::size_t mark) {
     while (journal.size() > mark) {
       auto& [f, old] = journal.back();
-      if (old) writes_[f] = *old;
-      else writes_.erase(f);
+      if (const std::optional<Key> k = key(f)) {
+        if (old) packed_[*k] = *old;
+        else packed_.erase(*k);
+      } else if (old) {
+        other_[f] = *old;
+      } else {
+        other_.erase(f);
+      }
       journal.pop_back();
     }
   }
 
  private:
+  // `attr(a0)` or `attr(a0, a1)` with constant or variable arguments, in plain integers.
+  struct Key {
+    planner::Symbol attr = 0;
+    std::uint32_t a0 = 0, a1 = 0;
+    std::uint8_t shape = 0;  ///< the arity, and a bit per argument that is a variable
+    friend bool operator==(const Key&, const Key&) = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      std::uint64_t h = (static_cast<std::uint64_t>(k.attr) << 40U) ^ (static_cast<std::uint64_t>(k.shape) << 32U);
+      h ^= static_cast<std::uint64_t>(k.a0) * 0x9E3779B97F4A7C15ULL;
+      h ^= (static_cast<std::uint64_t>(k.a1) + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
+      return static_cast<std::size_t>(h ^ (h >> 29U));
+    }
+  };
+  static std::optional<Key> key(const planner::Fluent& f) {
+    if (f.args.size() > 2) return std::nullopt;
+    Key k;
+    k.attr = f.attr;
+    k.shape = static_cast<std::uint8_t>(f.args.size());
+    if (!f.args.empty()) {
+      k.a0 = f.args[0].id;
+      if (f.args[0].is_var()) k.shape |= 4U;
+    }
+    if (f.args.size() > 1) {
+      k.a1 = f.args[1].id;
+      if (f.args[1].is_var()) k.shape |= 8U;
+    }
+    return k;
+  }
+  [[nodiscard]] const Write* find(const planner::Fluent& f) const {
+    if (const std::optional<Key> k = key(f)) {
+      auto it = packed_.find(*k);
+      return it == packed_.end() ? nullptr : &it->second;
+    }
+    auto it = other_.find(f);
+    return it == other_.end() ? nullptr : &it->second;
+  }
+
   const planner::State* base_;
-  std::unordered_map<planner::Fluent, Write, planner::FluentHash> writes_;
+  std::unordered_map<Key, Write, KeyHash> packed_;
+  std::unordered_map<planner::Fluent, Write, planner::FluentHash> other_;  ///< fluents of more arguments
 };
 
 /// Ground fluents and the values written to them.
