@@ -355,8 +355,15 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   // same closure as its closure with that pair fixed (the closure is the largest path-
   // consistent network within its input).
   std::optional<temporal::Network> closed;
+  const temporal::Stop stop(options.limits.timeout, options.limits.cancel);
   auto search = [&](std::optional<std::pair<temporal::Edge, Relation>> fix) {
     auto from = [&](const temporal::Network& base) {
+      if (stop.due()) {  // the copy below is of the whole network
+        temporal::SearchResult late;
+        late.verdict = temporal::Verdict::unknown;
+        late.limit_reached = stop.why();
+        return late;
+      }
       temporal::Network start = base;
       std::vector<temporal::Edge> changed;
       if (fix) {
@@ -370,7 +377,17 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
     if (r.verdict == temporal::Verdict::consistent && realises(r.network, net)) return r;
     if (!closed) {
       closed = net;
-      if (!temporal::PathConsistency().enforce(*closed).consistent) {
+      // Under the check's own limits: over thousands of steps this closure takes seconds.
+      temporal::PathConsistency pc;
+      pc.set_stop(&stop);
+      const temporal::PcOutcome o = pc.enforce(*closed);
+      if (o.stopped) {
+        closed.reset();
+        r.verdict = temporal::Verdict::unknown;
+        r.limit_reached = stop.why();
+        return r;
+      }
+      if (!o.consistent) {
         r.verdict = temporal::Verdict::inconsistent;
         return r;
       }
@@ -379,6 +396,10 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   };
   for (std::size_t s = 0; s < std::max<std::size_t>(1, options.scenarios); ++s) {
     std::optional<std::pair<temporal::Edge, Relation>> fix;
+    if (s > 0 && stop.due()) {  // each scenario search sets up arrays the size of the network first
+      out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
+      return out;
+    }
     if (s > 0) {
       if (open.empty()) break;
       auto [i, j] = open[std::uniform_int_distribution<std::size_t>(0, open.size() - 1)(rng)];

@@ -63,6 +63,12 @@ bool Stop::due() const {
   return !why_.empty();
 }
 
+std::chrono::milliseconds Stop::remaining() const {
+  if (timeout_.count() <= 0) return std::chrono::milliseconds{0};
+  const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline_ - std::chrono::steady_clock::now());
+  return std::max(left, std::chrono::milliseconds{1});
+}
+
 void Trail::undo_to(Network& net, std::size_t mark) {
   while (entries_.size() > mark) {
     const Entry& e = entries_.back();

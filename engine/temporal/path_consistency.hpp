@@ -53,6 +53,10 @@ class Stop {
   [[nodiscard]] bool due() const;
   /// "interrupted" or "the time limit (T ms) was reached"; empty while not due.
   [[nodiscard]] const std::string& why() const { return why_; }
+  /// The time left to the deadline, rounded up to a millisecond and at least one (0: there is
+  /// no deadline), and the flag: what a search run under this one is given as its own limits.
+  [[nodiscard]] std::chrono::milliseconds remaining() const;
+  [[nodiscard]] const std::atomic<bool>* cancel() const { return cancel_; }
 
  private:
   std::chrono::steady_clock::time_point deadline_;

@@ -111,7 +111,13 @@ class Searcher {
   std::optional<bool> refine_to_ord_horn() {
     listed_.assign(std::size_t{n_} * n_, 0);
     conflicts_.assign(std::size_t{n_} * n_, 1);
+    // Listing every pair of thousands of nodes takes a good part of a second: the deadline is
+    // read once a row.
     for (NodeId i = 0; i < n_; ++i) {
+      if (budget_.stop().due()) {
+        budget_.stopped();
+        return std::nullopt;
+      }
       for (NodeId j = i + 1; j < n_; ++j) list({i, j});
     }
     root_ = trail_.mark();

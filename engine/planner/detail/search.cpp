@@ -238,13 +238,29 @@ bool Search::finish(PlanResult& out) {
       return false;
     }
   }
+  // Each of these copies a network of the plan's size (tens of MB at thousands of steps):
+  // the deadline is read between them.
+  if (stop_.due()) {
+    plan_.rollback(m);
+    return false;
+  }
   Plan p = plan_.snapshot();
   std::vector<GroundCondition> goals;
   GroundPlan g = ground(d_, p, &goals);
-  CheckResult c = check_plan(d_, w_.initial, g, goals);
+  if (stop_.due()) {
+    plan_.rollback(m);
+    return false;
+  }
+  // The independent check runs under the search's own deadline and flag: on a plan of
+  // thousands of steps its scenario search is the longest part of planning.
+  CheckOptions checking;
+  checking.limits.timeout = stop_.remaining();
+  checking.limits.cancel = stop_.cancel();
+  CheckResult c = check_plan(d_, w_.initial, g, goals, checking);
   if (!c.ok) {
     plan_.rollback(m);
-    if (nearest_failure_.empty()) nearest_failure_ = "a complete plan failed the check: " + c.failure;
+    // Stopped by the deadline, the plan is not shown to fail: the search ends at the limit.
+    if (nearest_failure_.empty() && !stop_.due()) nearest_failure_ = "a complete plan failed the check: " + c.failure;
     return false;
   }
   p.classes = std::move(classes);
