@@ -153,17 +153,13 @@ Handling own_handling(const model::Model& m, const model::Instance& agent) {
   return out;
 }
 
-// A step translation may insert: `prim` on constant `args`. Its conditions and effects are
-// those the object model gives it, expanded as the planner expands a primitive; a value it
-// reads (`Place?.coordinates`) is bound as the world starts and stays one of its conditions,
-// so a step done after that value has changed fails its check rather than write a stale one.
-// Nullopt if a read has no value or a condition is quantified: the step is then not offered.
-std::optional<std::pair<planner::PlanStep, StepModel>> insertable(planner::Domain& d, const planner::World& world,
-                                                                  const model::Instance& agent, ConstId self,
-                                                                  const model::Primitive& prim, const std::vector<ConstId>& args,
-                                                                  const std::set<std::string>& written,
-                                                                  const std::set<Symbol>& per_arm,
-                                                                  const std::optional<Symbol>& hands_needed, int capacity) {
+// A step translation may insert: `prim` on constant `args`, with the conditions and effects the
+// object model gives it, expanded as the planner expands a primitive and bound to constants; a
+// value it reads (`Place?.coordinates`) is bound as the world starts and stays one of its
+// conditions, so a step done after that value has changed fails its check rather than write a
+// stale one. Nullopt if a read has no value or a condition is quantified: it is not offered.
+std::optional<planner::PlanStep> insertable(planner::Domain& d, const planner::World& world, const model::Primitive& prim,
+                                            const std::vector<ConstId>& args) {
   const std::vector<std::optional<ConstId>> bound(args.begin(), args.end());
   planner::Expansion e = planner::expand_primitive(d, prim, bound);
   if (!e.error.empty() || e.nodes.empty() || !e.nodes[0].quantified.empty()) return std::nullopt;
@@ -204,7 +200,6 @@ std::optional<std::pair<planner::PlanStep, StepModel>> insertable(planner::Domai
   step.name = prim.name;
   step.primitive = &prim;
   for (ConstId a : args) step.args.push_back(Term::constant(a));
-  StepModel m;
   for (const auto* block : {&n.subgoals, &n.preconditions}) {
     for (const planner::Literal& l : *block) {
       planner::Literal g = l;
@@ -213,14 +208,6 @@ std::optional<std::pair<planner::PlanStep, StepModel>> insertable(planner::Domai
       if (!f || !v) return std::nullopt;
       g.fluent = *f;
       g.value = *v;
-      planner::GroundCondition c;
-      c.fluent = g.fluent;
-      c.op = g.op;
-      c.value = g.value.id;
-      c.binding = g.binding;
-      if (g.binding) c.lhs = g.fluent.args.at(0).id;
-      c.text = planner::to_string(d, e.vars, g);
-      m.conditions.push_back(std::move(c));
       (block == &n.subgoals ? step.subgoals : step.preconditions).push_back(std::move(g));
     }
   }
@@ -231,19 +218,9 @@ std::optional<std::pair<planner::PlanStep, StepModel>> insertable(planner::Domai
     planner::Effect g = x;
     g.fluent = *f;
     g.value = *v;
-    m.effects.emplace_back(*f, v->id);
     step.effects.push_back(std::move(g));
   }
-  m.call = planner::call_text(d, planner::Plan{}, step);
-  if (!args.empty()) m.patient = args[0];
-  if (hands_needed && !args.empty()) {
-    if (auto h = world.initial.get(Fluent{*hands_needed, {Term::constant(args[0])}})) {
-      const model::Value& hv = d.constants.value(*h);
-      if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, capacity);
-    }
-  }
-  model_agent_rules(d, agent, self, &prim, step.args, written, per_arm, m);
-  return std::pair{std::move(step), std::move(m)};
+  return step;
 }
 
 // Whether a fixed agent reaches place `p` from its shoulder (a mobile one goes there).
@@ -254,6 +231,29 @@ bool reaches_place(planner::Domain& d, const model::Instance& agent, const std::
   const model::Value* c = place ? model::role_value(d.model, *place, model::Role::coordinates) : nullptr;
   const std::optional<Point> at = c ? point_of(*c) : std::nullopt;
   return at && reach && distance_from_shoulder(*pose, *at) <= *reach;
+}
+
+// Step `s` of `plan` as the simulation reads it: its ground conditions and effects (`g`, as
+// `planner::ground` makes them), its call and object, and for a primitive the arms it takes (its
+// object's hands-needed) and the agent's rules on it.
+StepModel model_step(planner::Domain& d, const planner::World& world, const model::Instance& agent, const planner::Plan& plan,
+                     const planner::PlanStep& s, planner::GroundStep&& g, const std::set<std::string>& written,
+                     const PlanModel& out, const std::optional<Symbol>& hands_needed) {
+  StepModel m;
+  m.conditions = std::move(g.conditions);
+  m.effects = std::move(g.effects);
+  m.call = planner::call_text(d, plan, s);
+  const std::vector<Term> args = bound_args(plan, s);
+  if (!args.empty() && !args[0].is_var()) m.patient = args[0].id;
+  if (!s.primitive) return m;
+  if (m.patient && hands_needed) {
+    if (auto h = world.initial.get(Fluent{*hands_needed, {args[0]}})) {
+      const model::Value& hv = d.constants.value(*h);
+      if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, out.capacity);
+    }
+  }
+  model_agent_rules(d, agent, out.self, s.primitive, args, written, out.per_arm, m);
+  return m;
 }
 
 // The set-downs the agent can make (docs/translation.md, "Setting a held object down"): for each
@@ -285,10 +285,13 @@ void model_stowage(planner::Domain& d, const planner::World& world, const model:
         if (f == where && is_place(to) && std::find(from.begin(), from.end(), to) == from.end()) from.push_back(to);
       }
     }
-    std::vector<std::pair<planner::PlanStep, StepModel>> made;
+    // The steps, after the initial state and the goal: a plan of their own, which physical
+    // validation and grounding read as they read the plan's.
+    planner::Plan made;
+    made.steps.resize(2);
     auto make = [&](const model::Primitive& prim, const std::vector<ConstId>& args) {
-      auto s = insertable(d, world, agent, out.self, prim, args, written, out.per_arm, hands_needed, out.capacity);
-      if (s) made.push_back(std::move(*s));
+      std::optional<planner::PlanStep> s = insertable(d, world, prim, args);
+      if (s) made.steps.push_back(std::move(*s));
       return s.has_value();
     };
     if (!make(*h.carry, {o, place}) || !make(*h.release, {o}) || !make(*h.grasp, {o})) continue;
@@ -296,25 +299,24 @@ void model_stowage(planner::Domain& d, const planner::World& world, const model:
     for (ConstId p : from) {
       if (p != place && reaches_place(d, agent, out.reach, p) && make(*h.carry, {o, p})) back.push_back(p);
     }
-    // The agent's figures against the object's, as for the plan's own steps.
-    planner::Plan mini;
-    mini.steps.resize(2);
-    for (const auto& [step, m] : made) mini.steps.push_back(step);
-    const std::vector<Rejection> why = physical_rejections(d, world, mini, agent, written);
-    if (std::any_of(why.begin(), why.end(), [](const Rejection& r) { return r.step >= 2 && r.step < 5; })) continue;
+    // The agent's figures against the object's, as for the plan's own steps: steps 2 to 4 (the
+    // carry there, the release, the grasp) must pass; a carry back that fails is left out.
+    const std::vector<Rejection> why = physical_rejections(d, world, made, agent, written);
+    auto fails = [&](std::size_t i) { return std::any_of(why.begin(), why.end(), [&](const Rejection& r) { return r.step == static_cast<int>(i); }); };
+    if (fails(2) || fails(3) || fails(4)) continue;
+    planner::GroundPlan g = planner::ground(d, made, nullptr);
     Stowage st;
     st.place = place;
-    for (std::size_t i = 0; i < made.size(); ++i) {
-      const bool failed = std::any_of(why.begin(), why.end(), [&](const Rejection& r) { return r.step == static_cast<int>(i) + 2; });
-      if (failed) continue;  // a carry back that the agent cannot make
+    for (std::size_t i = 2; i < made.steps.size(); ++i) {
+      if (fails(i)) continue;
       const int s = static_cast<int>(out.steps.size());
-      out.inserted.push_back(std::move(made[i].first));
-      out.steps.push_back(std::move(made[i].second));
+      out.steps.push_back(model_step(d, world, agent, made, made.steps[i], std::move(g.steps[i]), written, out, hands_needed));
+      out.inserted.push_back(std::move(made.steps[i]));
       out.ancestors.emplace_back();
-      if (i == 0) st.carry_there = s;
-      else if (i == 1) st.release = s;
-      else if (i == 2) st.grasp = s;
-      else st.carry_back[back[i - 3]] = s;
+      if (i == 2) st.carry_there = s;
+      else if (i == 3) st.release = s;
+      else if (i == 4) st.grasp = s;
+      else st.carry_back[back[i - 5]] = s;
     }
     if (!st.carry_back.empty()) out.stowage.emplace(o, std::move(st));
   }
@@ -379,22 +381,8 @@ PlanModel model_plan(planner::Domain& d, const planner::World& world, const plan
     out.reach = r->quantity.si;
   }
   for (std::size_t i = 2; i < plan.steps.size(); ++i) {
-    const planner::PlanStep& s = plan.steps[i];
-    StepModel& m = out.steps[i];
-    m.conditions = std::move(g.steps[i].conditions);
-    m.effects = std::move(g.steps[i].effects);
-    m.call = planner::call_text(d, plan, s);
-    const std::vector<Term> args = bound_args(plan, s);
-    if (!args.empty() && !args[0].is_var()) m.patient = args[0].id;
-    if (!s.primitive) continue;
-    out.primitives.push_back(static_cast<int>(i));
-    if (!args.empty() && !args[0].is_var()) {
-      if (auto h = hands_needed ? world.initial.get(Fluent{*hands_needed, {args[0]}}) : std::nullopt) {
-        const model::Value& hv = d.constants.value(*h);
-        if (hv.kind == model::Value::Kind::quantity) m.hands = std::clamp(static_cast<int>(hv.quantity.si), 1, out.capacity);
-      }
-    }
-    model_agent_rules(d, agent, self, s.primitive, args, written, out.per_arm, m);
+    out.steps[i] = model_step(d, world, agent, plan, plan.steps[i], std::move(g.steps[i]), written, out, hands_needed);
+    if (plan.steps[i].primitive) out.primitives.push_back(static_cast<int>(i));
   }
   // Subtasks by parent (index parent + 1: the top steps first), and ancestors, nearest first.
   out.children.assign(plan.steps.size() + 1, {});
