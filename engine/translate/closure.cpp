@@ -169,11 +169,7 @@ void derive_by_closure(const PlanModel& m, const Simulation& sim, const planner:
   OrderingSearch search(m, sim, out.network, initial);
   breadth_first(search, limits, deadline, out);
   // No ordering with the objects held as the plan holds them: again, setting some down.
-  if (!out.accepted && !out.limit && search.may_set_down()) {
-    out.rejections.clear();
-    search.allow_set_down();
-    breadth_first(search, limits, deadline, out);
-  }
+  if (search.retry_with_set_down(out)) breadth_first(search, limits, deadline, out);
 }
 
 }  // namespace aip::translate::detail

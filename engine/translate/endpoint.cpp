@@ -180,11 +180,7 @@ void derive_by_endpoint(const PlanModel& m, const Simulation& sim, const planner
   OrderingSearch search(m, sim, out.network, initial);
   depth_first(search, limits, deadline, out);
   // No ordering with the objects held as the plan holds them: again, setting some down.
-  if (!out.accepted && !out.limit && search.may_set_down()) {
-    out.rejections.clear();
-    search.allow_set_down();
-    depth_first(search, limits, deadline, out);
-  }
+  if (search.retry_with_set_down(out)) depth_first(search, limits, deadline, out);
 }
 
 }  // namespace aip::translate::detail

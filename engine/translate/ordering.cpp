@@ -107,8 +107,23 @@ std::optional<Failure> OrderingSearch::check_stage(const Progress& p, const std:
   StageDraft own;
   StageDraft& d = draft ? *draft : own;
   if (set_down_) return check_with_stowage(p, steps, d);
-  if (auto f = sim_.stage_holds(p.world, steps, p.span, p.last_arm, &d)) return f;
-  return check_moves(p.world, steps, d);
+  return check_in(p.world, steps, p.span, p.last_arm, d);
+}
+
+// Steps as one stage on `world`: their conditions on arms of their own, then a mobile agent's
+// move to where they are worked from and what it holds on the way. `d` gets the arms, the
+// writes and the arrival; what else it holds is kept.
+std::optional<Failure> OrderingSearch::check_in(const Overlay& world, const std::vector<int>& steps,
+                                                const std::vector<std::pair<int, int>>& span,
+                                                const std::map<ConstId, int>& last_arm, StageDraft& d) const {
+  if (auto f = sim_.stage_holds(world, steps, span, last_arm, &d)) return f;
+  return m_.move ? check_moves(world, steps, d) : std::nullopt;
+}
+
+// Does inserted step `in` on `world`: the agent's arrival before it, then its writes.
+void OrderingSearch::play(Overlay& world, const Inserted& in, Journal* journal) const {
+  if (in.arrival) world.set(m_.agent_location(), {*in.arrival, -1}, journal);
+  for (const auto& [f, v] : in.writes) world.set(f, {v, in.step}, journal);
 }
 
 // With objects the agent may set down: the stage as it is (after taking up again what it works
@@ -150,23 +165,17 @@ std::optional<Failure> OrderingSearch::check_world(const Progress& p, const std:
       take_up.emplace_back(*o, x);
     }
   }
-  if (set_down.empty() && take_up.empty()) {
-    if (auto f = sim_.stage_holds(p.world, steps, p.span, p.last_arm, &d)) return f;
-    return m_.move ? check_moves(p.world, steps, d) : std::nullopt;
-  }
+  if (set_down.empty() && take_up.empty()) return check_in(p.world, steps, p.span, p.last_arm, d);
   // The inserted steps are done on a copy of the world.
   Overlay world = p.world;
   std::map<ConstId, int> last_arm = p.last_arm;
   auto insert = [&](int s) -> std::optional<Failure> {
     StageDraft one;
-    if (auto f = sim_.stage_holds(world, {s}, p.span, last_arm, &one)) return f;
-    if (m_.move) {
-      if (auto f = check_moves(world, {s}, one)) return f;
-    }
-    if (one.arrival) world.set(m_.agent_location(), {*one.arrival, -1}, nullptr);
-    for (const auto& [f, v] : one.writes.front()) world.set(f, {v, s}, nullptr);
-    if (const std::optional<ConstId> o = m_.patient(s); o && !one.arms.front().empty()) last_arm[*o] = one.arms.front().front();
-    d.inserted.push_back(Inserted{s, std::move(one.arms.front()), std::move(one.writes.front()), one.arrival, one.move});
+    if (auto f = check_in(world, {s}, p.span, last_arm, one)) return f;
+    const Inserted& in =
+        d.inserted.emplace_back(Inserted{s, std::move(one.arms.front()), std::move(one.writes.front()), one.arrival, one.move});
+    play(world, in, nullptr);
+    if (const std::optional<ConstId> o = m_.patient(s); o && !in.arms.empty()) last_arm[*o] = in.arms.front();
     return std::nullopt;
   };
   for (ConstId o : set_down) {
@@ -191,16 +200,7 @@ std::optional<Failure> OrderingSearch::check_world(const Progress& p, const std:
     }
     d.stowing.emplace_back(o, std::nullopt);
   }
-  StageDraft rest;
-  if (auto f = sim_.stage_holds(world, steps, p.span, last_arm, &rest)) return f;
-  if (m_.move) {
-    if (auto f = check_moves(world, steps, rest)) return f;
-  }
-  d.arms = std::move(rest.arms);
-  d.writes = std::move(rest.writes);
-  d.arrival = rest.arrival;
-  d.move = rest.move;
-  return std::nullopt;
+  return check_in(world, steps, p.span, last_arm, d);
 }
 
 // A mobile agent goes where the stage is worked from, and what it holds stays within its reach
@@ -244,15 +244,18 @@ std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>
     undo->stage = stage;
     undo->journal = journal_.size();
   }
+  // The arm that last worked on the object of step `x`, kept for undo.
+  auto worked = [&](int x, const std::vector<int>& on) {
+    const std::optional<ConstId> o = m_.patient(x);
+    if (!o || on.empty()) return;
+    auto it = p.last_arm.find(*o);
+    if (undo) undo->last_arms.emplace_back(*o, it == p.last_arm.end() ? std::nullopt : std::optional<int>(it->second));
+    p.last_arm[*o] = on.front();
+  };
   // The steps inserted before the stage, in order.
   for (const Inserted& in : draft.inserted) {
-    if (in.arrival) p.world.set(m_.agent_location(), {*in.arrival, -1}, undo ? &journal_ : nullptr);
-    for (const auto& [f, v] : in.writes) p.world.set(f, {v, in.step}, undo ? &journal_ : nullptr);
-    if (const std::optional<ConstId> o = m_.patient(in.step); o && !in.arms.empty()) {
-      auto it = p.last_arm.find(*o);
-      if (undo) undo->last_arms.emplace_back(*o, it == p.last_arm.end() ? std::nullopt : std::optional<int>(it->second));
-      p.last_arm[*o] = in.arms.front();
-    }
+    play(p.world, in, undo ? &journal_ : nullptr);
+    worked(in.step, in.arms);
   }
   for (const auto& [o, to] : draft.stowing) {
     auto it = p.stowed.find(o);
@@ -270,11 +273,7 @@ std::optional<Failure> OrderingSearch::apply(Progress& p, const std::vector<int>
     const int x = primitive(a);
     steps.push_back(x);
     p.arms[static_cast<std::size_t>(a)] = arms[i];
-    if (const std::optional<ConstId> o = m_.patient(x); o && !arms[i].empty()) {
-      auto it = p.last_arm.find(*o);
-      if (undo) undo->last_arms.emplace_back(*o, it == p.last_arm.end() ? std::nullopt : std::optional<int>(it->second));
-      p.last_arm[*o] = arms[i].front();
-    }
+    worked(x, arms[i]);
     if (undo) undo->spans.emplace_back(x, p.span[static_cast<std::size_t>(x)]);
     p.span[static_cast<std::size_t>(x)] = {at, at};
     closed.push_back(x);
@@ -374,12 +373,9 @@ void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
   std::vector<std::vector<std::vector<StateWrite>>> inserted(p.stages.size());
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
     for (const Inserted& in : p.inserted[k]) {
-      if (in.arrival) world.set(m_.agent_location(), {*in.arrival, -1}, nullptr);
+      play(world, in, nullptr);
       std::vector<StateWrite> own;
-      for (const auto& [f, v] : in.writes) {
-        world.set(f, {v, in.step}, nullptr);
-        own.push_back({in.step, f, v});
-      }
+      for (const auto& [f, v] : in.writes) own.push_back({in.step, f, v});
       inserted[k].push_back(std::move(own));
     }
     if (k < p.arrivals.size() && p.arrivals[k]) {
@@ -403,20 +399,17 @@ void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
 // stage moves up, and the new steps are related to the others as the stages say.
 void OrderingSearch::insert_steps(const Progress& p, AgentPlan& out,
                                   std::vector<std::vector<std::vector<StateWrite>>>& inserted) const {
+  // Per stage k of the search's ordering, the stages inserted before it (a move before an
+  // inserted step is a stage too), and the stage shifted[k] it becomes in the refined one.
+  std::vector<int> before(p.stages.size(), 0), shifted(p.stages.size(), 0);
   std::size_t count = 0;
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
-    count += p.arrivals[k] && p.arrivals[k]->move ? 1 : 0;
-    for (const Inserted& in : p.inserted[k]) count += in.move ? 2 : 1;
+    before[k] = p.arrivals[k] && p.arrivals[k]->move ? 1 : 0;
+    for (const Inserted& in : p.inserted[k]) before[k] += in.move ? 2 : 1;
+    count += static_cast<std::size_t>(before[k]);
+    shifted[k] = static_cast<int>(k + count);
   }
   if (count == 0) return;
-  // Stage k of the search's ordering is stage shifted[k] of the refined one.
-  std::vector<int> shifted(p.stages.size(), 0);
-  int added = 0;
-  for (std::size_t k = 0; k < p.stages.size(); ++k) {
-    for (const Inserted& in : p.inserted[k]) added += in.move ? 2 : 1;
-    if (p.arrivals[k] && p.arrivals[k]->move) ++added;
-    shifted[k] = static_cast<int>(k) + added;
-  }
   for (auto& sp : out.span) {
     if (sp.first >= 0) sp = {shifted[static_cast<std::size_t>(sp.first)], shifted[static_cast<std::size_t>(sp.second)]};
   }
@@ -442,9 +435,7 @@ void OrderingSearch::insert_steps(const Progress& p, AgentPlan& out,
   for (temporal::Network* net : {&out.plan.network, &out.network}) net->reserve(net->size() + count);
   for (std::size_t k = 0; k < p.stages.size(); ++k) {
     const int first = p.stages[k].front();
-    int before = p.arrivals[k] && p.arrivals[k]->move ? 1 : 0;
-    for (const Inserted& in : p.inserted[k]) before += in.move ? 2 : 1;
-    int at = shifted[k] - before;
+    int at = shifted[k] - before[k];
     // One new step: its plan step, its stage, its writes, its relations in both networks.
     auto add = [&](planner::PlanStep step, std::vector<int> arms, std::vector<StateWrite> own) {
       step.name = next_name(step.primitive->name);
@@ -493,11 +484,14 @@ void OrderingSearch::insert_steps(const Progress& p, AgentPlan& out,
   out.writes = std::move(writes);
 }
 
-void OrderingSearch::allow_set_down() {
+bool OrderingSearch::retry_with_set_down(AgentPlan& out) {
+  if (out.accepted || out.limit || set_down_ || m_.stowage.empty()) return false;
+  out.rejections.clear();
   set_down_ = true;
   deepest_ = 0;
   failures_.clear();
   simultaneous_.clear();
+  return true;
 }
 
 void OrderingSearch::reject(AgentPlan& out) {

@@ -101,15 +101,19 @@ class OrderingSearch {
   /// No ordering: the failures that got furthest become the rejections.
   void reject(AgentPlan& out);
 
-  /// Whether a second search may set held objects down (the agent can set one down that the
-  /// plan acts on), and the switch to it: the first search inserts only moves, so a plan that
-  /// needs no set-down keeps the ordering it has without them. Forgets the failures seen.
-  [[nodiscard]] bool may_set_down() const { return !set_down_ && !m_.stowage.empty(); }
-  void allow_set_down();
+  /// After a search that rejected the agent (not one a limit stopped): true if a second one
+  /// may set held objects down (the agent can set down one the plan acts on), and then the
+  /// switch to it, with the rejections and failures seen forgotten. The first search inserts
+  /// only moves, so a plan that needs no set-down keeps the ordering it has without them.
+  [[nodiscard]] bool retry_with_set_down(AgentPlan& out);
 
  private:
   void insert_steps(const Progress& p, AgentPlan& out, std::vector<std::vector<std::vector<StateWrite>>>& inserted) const;
   [[nodiscard]] std::optional<Failure> check_moves(const Overlay& world, const std::vector<int>& steps, StageDraft& d) const;
+  [[nodiscard]] std::optional<Failure> check_in(const Overlay& world, const std::vector<int>& steps,
+                                                const std::vector<std::pair<int, int>>& span,
+                                                const std::map<planner::ConstId, int>& last_arm, StageDraft& d) const;
+  void play(Overlay& world, const Inserted& in, Journal* journal) const;
   [[nodiscard]] std::optional<Failure> check_world(const Progress& p, const std::vector<int>& steps,
                                                    const std::vector<planner::ConstId>& set_down, StageDraft& d) const;
   [[nodiscard]] std::optional<Failure> check_with_stowage(const Progress& p, const std::vector<int>& steps, StageDraft& d) const;
