@@ -356,14 +356,15 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   // consistent network within its input).
   std::optional<temporal::Network> closed;
   const temporal::Stop stop(options.limits.timeout, options.limits.cancel);
+  auto stopped = [&] {
+    temporal::SearchResult r;
+    r.verdict = temporal::Verdict::unknown;
+    r.limit_reached = stop.why();
+    return r;
+  };
   auto search = [&](std::optional<std::pair<temporal::Edge, Relation>> fix) {
     auto from = [&](const temporal::Network& base) {
-      if (stop.due()) {  // the copy below is of the whole network
-        temporal::SearchResult late;
-        late.verdict = temporal::Verdict::unknown;
-        late.limit_reached = stop.why();
-        return late;
-      }
+      if (stop.due()) return stopped();  // the copy below is of the whole network
       temporal::Network start = base;
       std::vector<temporal::Edge> changed;
       if (fix) {
@@ -383,9 +384,7 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       const temporal::PcOutcome o = pc.enforce(*closed);
       if (o.stopped) {
         closed.reset();
-        r.verdict = temporal::Verdict::unknown;
-        r.limit_reached = stop.why();
-        return r;
+        return stopped();
       }
       if (!o.consistent) {
         r.verdict = temporal::Verdict::inconsistent;

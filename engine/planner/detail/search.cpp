@@ -238,8 +238,8 @@ bool Search::finish(PlanResult& out) {
       return false;
     }
   }
-  // Each of these copies a network of the plan's size (tens of MB at thousands of steps):
-  // the deadline is read between them.
+  // The snapshot and the grounding each copy a network of the plan's size (tens of MB at
+  // thousands of steps): not once the deadline has passed. The check reads it before its own.
   if (stop_.due()) {
     plan_.rollback(m);
     return false;
@@ -247,10 +247,6 @@ bool Search::finish(PlanResult& out) {
   Plan p = plan_.snapshot();
   std::vector<GroundCondition> goals;
   GroundPlan g = ground(d_, p, &goals);
-  if (stop_.due()) {
-    plan_.rollback(m);
-    return false;
-  }
   // The independent check runs under the search's own deadline and flag: on a plan of
   // thousands of steps its scenario search is the longest part of planning.
   CheckOptions checking;
