@@ -9,6 +9,7 @@
 // holds stays within its reach of where it is, at every stage.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -235,26 +236,45 @@ TEST(GeometryCheck, EveryAcceptedScheduleOfEveryShippedProblemForEveryShippedAge
   EXPECT_GT(accepted, 20);
 }
 
-// A random world around a mounted arm: objects at random points, each to be carried to a random
-// place, the mount, its heading and the reach random too. Accepted means the checker finds
-// nothing; rejected for reach means some position really is out of reach.
-std::string random_world(std::mt19937& rng, int n, double& reach, std::vector<P3>& points, P3& shoulder) {
-  std::uniform_real_distribution<double> coord(-1.5, 1.5), r(0.4, 1.6), h(0, 360), sh(0, 0.8);
-  reach = r(rng);
-  const P3 base{coord(rng), coord(rng), 0.5 * coord(rng)};
-  const double up = sh(rng);
-  shoulder = {base[0], base[1], base[2] + up};
-  std::string text = fmt::format(R"(import "stdlib/objects"
+// A random world around a mounted arm and its oracle: the text, with the arm `arm-x` of random
+// reach mounted at a random point, and the points every one of which it must reach from its
+// shoulder for the translation to be accepted.
+struct MountedWorld {
+  std::string text;
+  double reach = 0;
+  P3 shoulder{};
+  std::vector<P3> points;
+  [[nodiscard]] bool all_in_reach() const {
+    return std::all_of(points.begin(), points.end(), [&](const P3& p) { return dist(p, shoulder) <= reach; });
+  }
+};
+
+// The imports and `arm-x`: one arm, a parallel gripper, mounted at `base`, performing `can`.
+std::string arm_x(double reach, const P3& base, double heading, double up, const std::string& can) {
+  return fmt::format(R"(import "stdlib/objects"
 import "stdlib/agents"
 agent arm-x : one-arm-robot, fixed-base, parallel-gripper {{
   payload = 5 kg   reach = {} m   force = 50 N   guarded-force = 5 N   torque = 5 Nm
   base = ({} m, {} m, {} m)   heading = {} deg   shoulder-height = {} m
-  can {{ grasp, release, carry-to }}
+  can {{ {} }}
 }}
 )",
-                                 reach, base[0], base[1], base[2], h(rng), up);
+                     reach, base[0], base[1], base[2], heading, up, can);
+}
+
+// Objects at random points, each to be carried to a random place, the mount, its heading and
+// the reach random too. Accepted means the checker finds nothing; rejected for reach means some
+// position really is out of reach.
+MountedWorld random_world(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> coord(-1.5, 1.5), r(0.4, 1.6), h(0, 360), sh(0, 0.8);
+  MountedWorld w;
+  w.reach = r(rng);
+  const P3 base{coord(rng), coord(rng), 0.5 * coord(rng)};
+  const double up = sh(rng);
+  const P3& shoulder = w.shoulder = {base[0], base[1], base[2] + up};
+  std::string& text = w.text = arm_x(w.reach, base, h(rng), up, "grasp, release, carry-to");
+  std::vector<P3>& points = w.points;
   std::string calls, links;
-  points.clear();
   for (int i = 0; i < n; ++i) {
     const P3 from{shoulder[0] + coord(rng) * 0.8, shoulder[1] + coord(rng) * 0.8, shoulder[2] + coord(rng) * 0.5};
     const P3 to{shoulder[0] + coord(rng) * 0.8, shoulder[1] + coord(rng) * 0.8, shoulder[2] + coord(rng) * 0.5};
@@ -270,21 +290,17 @@ agent arm-x : one-arm-robot, fixed-base, parallel-gripper {{
     if (i > 0) links += fmt::format("  drop-{} [<, m] take-{}\n", i - 1, i);
   }
   text += "task tidy() {\n" + calls + links + "}\nproblem tidy-up { perform tidy() }\n";
-  return text;
+  return w;
 }
 
 TEST(GeometryCheck, RandomWorldsAroundAMountedArmAreAcceptedExactlyWhenEveryPositionIsInReach) {
   std::mt19937 rng(14);
   int accepted = 0, rejected = 0;
   for (int round = 0; round < 40; ++round) {
-    double reach = 0;
-    std::vector<P3> points;
-    P3 shoulder{};
-    const std::string text = random_world(rng, 1 + round % 3, reach, points, shoulder);
+    const MountedWorld w = random_world(rng, 1 + round % 3);
+    const std::string& text = w.text;
     auto t = translate_text(text, "tidy-up", "arm-x");
-    bool all_in = true;
-    for (const P3& p : points) all_in = all_in && dist(p, shoulder) <= reach;
-    EXPECT_EQ(t->result.accepted, all_in) << text << t->reasons();
+    EXPECT_EQ(t->result.accepted, w.all_in_reach()) << text << t->reasons();
     if (t->result.accepted) {
       ++accepted;
       EXPECT_EQ(Checker(*t).run(), "") << text;
@@ -301,46 +317,34 @@ TEST(GeometryCheck, RandomWorldsAroundAMountedArmAreAcceptedExactlyWhenEveryPosi
 // can do only by setting the lid down at its stowage and taking it up again; the mount, the reach
 // and every point random. Accepted exactly when the lid, its place, the knob and the stowage are
 // all within reach of the shoulder; a stowage out of reach leaves the hand full.
-std::string random_set_down_world(std::mt19937& rng, double& reach, std::vector<P3>& points, P3& shoulder) {
+MountedWorld random_set_down_world(std::mt19937& rng) {
   std::uniform_real_distribution<double> coord(-1, 1), r(0.5, 1.2), h(0, 360);
-  reach = r(rng);
+  MountedWorld w;
+  w.reach = r(rng);
   const P3 base{coord(rng), coord(rng), 0};
-  shoulder = {base[0], base[1], 0.5};
-  std::string text = fmt::format(R"(import "stdlib/objects"
-import "stdlib/agents"
-agent arm-x : one-arm-robot, fixed-base, parallel-gripper {{
-  payload = 5 kg   reach = {} m   force = 50 N   guarded-force = 5 N   torque = 5 Nm
-  base = ({} m, {} m, 0 m)   heading = {} deg   shoulder-height = 0.5 m
-  can {{ grasp, release, carry-to, rotate-cw }}
-}}
-)",
-                                 reach, base[0], base[1], h(rng));
-  points.clear();
-  auto near = [&] { return P3{shoulder[0] + coord(rng) * 0.9, shoulder[1] + coord(rng) * 0.9, shoulder[2] + coord(rng) * 0.4}; };
+  w.shoulder = {base[0], base[1], 0.5};
+  w.text = arm_x(w.reach, base, h(rng), 0.5, "grasp, release, carry-to, rotate-cw");
+  auto near = [&] { return P3{w.shoulder[0] + coord(rng) * 0.9, w.shoulder[1] + coord(rng) * 0.9, w.shoulder[2] + coord(rng) * 0.4}; };
   const P3 bench = near(), knob = near(), tray = near();
-  points = {bench, knob, tray};
+  w.points = {bench, knob, tray};
   auto point = [](const P3& p) { return fmt::format("({} m, {} m, {} m)", p[0], p[1], p[2]); };
-  text += testing::lid_and_knob(point(bench), point(knob), point(tray));
-  return text;
+  w.text += testing::lid_and_knob(point(bench), point(knob), point(tray));
+  return w;
 }
 
 TEST(GeometryCheck, RandomWorldsForAOneArmedArmSettingALidDownAreAcceptedExactlyWhenTheStowageIsInReach) {
   std::mt19937 rng(1415);
   int accepted = 0, for_stowage = 0;
   for (int round = 0; round < 60; ++round) {
-    double reach = 0;
-    std::vector<P3> points;
-    P3 shoulder{};
-    const std::string text = random_set_down_world(rng, reach, points, shoulder);
+    const MountedWorld w = random_set_down_world(rng);
+    const std::string& text = w.text;
     auto t = translate_text(text, "lid-and-knob", "arm-x");
-    bool all_in = true;
-    for (const P3& p : points) all_in = all_in && dist(p, shoulder) <= reach;
-    EXPECT_EQ(t->result.accepted, all_in) << text << t->reasons();
+    EXPECT_EQ(t->result.accepted, w.all_in_reach()) << text << t->reasons();
     if (t->result.accepted) {
       ++accepted;
       EXPECT_EQ(Checker(*t).run(), "") << text;
       EXPECT_EQ(t->result.stages.size(), 7U) << text;  // grasp, set down (2), turn, take up (2), release
-    } else if (dist(points[0], shoulder) <= reach && dist(points[1], shoulder) <= reach) {
+    } else if (dist(w.points[0], w.shoulder) <= w.reach && dist(w.points[1], w.shoulder) <= w.reach) {
       // Only the stowage is out of reach: the hand is still full when the knob is turned.
       ++for_stowage;
       EXPECT_TRUE(t->says("self.holding = nil fails")) << text << t->reasons();
