@@ -135,7 +135,12 @@ def main():
             worst = max(worst, over)
             own = own_time(out)
             own_text = f'{own:>8.3f}' if own is not None else f'{"":>8}'
-            verdict = 'unknown' if code == 2 else f'exit {code} (the search finished: not a deadline test)'
+            if code == 2:
+                verdict = 'unknown'
+            elif 'time limit' in out:  # a closure stopped with orderings found: accepted, with a warning
+                verdict = f'exit {code}, stopped at the time limit with orderings found'
+            else:
+                verdict = f'exit {code} (the search finished: not a deadline test)'
             print(f'{search:<10} {float(t):>6.1f} {wall:>9.3f} {fixed:>9.3f} {over:>+8.1%} {own_text}  {verdict}', flush=True)
     print(f'worst overshoot: {worst:+.1%}')
     return 0

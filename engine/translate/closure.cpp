@@ -1,9 +1,8 @@
-// The closure method (§3.2): every primitive related to every other, then a breadth-first
-// enumeration of every viable ordering, stage by stage, within the limits; the agent-dependent
+// The closure method (§3.2): every primitive related to every other, then an enumeration of
+// every viable ordering, stage by stage, within the limits; the agent-dependent
 // network keeps between primitives what some viable ordering realises.
-#include <chrono>
 #include <cstdint>
-#include <deque>
+#include <algorithm>
 
 #include <fmt/format.h>
 
@@ -32,28 +31,48 @@ bool relate_primitives(const PlanModel& m, NetworkPruning& pruning) {
   return true;
 }
 
-// Every subset of the ready primitives of at most `capacity` elements, smallest first.
-std::vector<std::vector<int>> all_stages(const OrderingSearch& search, const Progress& p) {
-  const std::vector<int> ready = search.available(p);
-  const int capacity = search.model().capacity;
-  std::vector<std::vector<int>> out;
-  // Iterative subset enumeration by size.
-  for (int size = 1; size <= capacity && size <= static_cast<int>(ready.size()); ++size) {
-    std::vector<std::size_t> idx(static_cast<std::size_t>(size));
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    while (true) {
-      std::vector<int> stage;
-      for (std::size_t i : idx) stage.push_back(ready[i]);
-      out.push_back(std::move(stage));
-      std::size_t k = idx.size();
-      while (k > 0 && idx[k - 1] == ready.size() - idx.size() + k - 1) --k;
-      if (k == 0) break;
-      ++idx[k - 1];
-      for (std::size_t i = k; i < idx.size(); ++i) idx[i] = idx[i - 1] + 1;
-    }
+// The candidate stages of a partial ordering: every subset of its ready primitives of at most
+// `capacity` elements, smallest first, made one at a time (a depth-first enumeration keeps one
+// of these per stage of the ordering it is building, so they hold the ready list, not its
+// subsets).
+class Stages {
+ public:
+  Stages(const OrderingSearch& search, const Progress& p)
+      : ready_(search.available(p)), capacity_(static_cast<std::size_t>(search.model().capacity)) {}
+
+  /// The next stage into `stage`; false when there is none left.
+  bool next(std::vector<int>& stage) {
+    if (!advance()) return false;
+    stage.clear();
+    for (std::size_t i : idx_) stage.push_back(ready_[i]);
+    return true;
   }
-  return out;
-}
+
+ private:
+  // idx_ to the next subset: the next of its size in lexicographic order, else the first of the
+  // next size.
+  bool advance() {
+    const std::size_t r = ready_.size();
+    if (!idx_.empty()) {
+      std::size_t k = idx_.size();
+      while (k > 0 && idx_[k - 1] == r - idx_.size() + k - 1) --k;
+      if (k > 0) {
+        ++idx_[k - 1];
+        for (std::size_t i = k; i < idx_.size(); ++i) idx_[i] = idx_[i - 1] + 1;
+        return true;
+      }
+    }
+    const std::size_t size = idx_.size() + 1;
+    if (size > capacity_ || size > r) return false;
+    idx_.resize(size);
+    for (std::size_t i = 0; i < size; ++i) idx_[i] = i;
+    return true;
+  }
+
+  std::vector<int> ready_;
+  std::size_t capacity_;
+  std::vector<std::size_t> idx_;
+};
 
 // Adds to `union_rel` (per pair of primitive indices) the relations ordering `p` realises.
 void record(const OrderingSearch& search, const Progress& p, std::vector<Relation>& union_rel) {
@@ -67,89 +86,105 @@ void record(const OrderingSearch& search, const Progress& p, std::vector<Relatio
   }
 }
 
-// Breadth-first: every viable ordering, one level (one stage) at a time.
-void breadth_first(OrderingSearch& search, const TranslateLimits& limits, const Deadline& deadline, AgentPlan& out) {
-  std::deque<Progress> frontier;
-  frontier.push_back(search.start());
+// Every viable ordering, depth-first: one partial ordering, extended stage by stage in place
+// and taken back (`apply`, `revert`), so memory is one ordering and the candidate stages along
+// it, and a limit or deadline stops it at once. What it finds is what a breadth-first
+// enumeration (one level, one stage count, at a time) finds, and it reports it so: the
+// orderings listed by stage count, then in the order found; the schedule the first with the
+// fewest stages; the failures kept those a breadth-first one meets first (each is ranked by the
+// stage count of the partial ordering it was met on, then by the order partial orderings are
+// first reached, which within one stage count is the breadth-first order).
+void enumerate(OrderingSearch& search, const TranslateLimits& limits, const Deadline& deadline, AgentPlan& out) {
   const std::vector<int>& primitives = search.model().primitives;
   const std::size_t n = primitives.size();
   std::vector<Relation> union_rel(n * n, Relation::empty());
-  std::optional<Progress> first;  // the first viable ordering: the schedule
-  // Stopping releases the frontier, tens of thousands of partial orderings, which takes a tenth
-  // of the time spent building them: the deadline is read that much early. What releasing one
-  // costs is measured on the partial orderings the search is done with, one in 16.
-  using Clock = std::chrono::steady_clock;
-  std::optional<Progress> done_with;
-  std::chrono::nanoseconds release_sum{0};
-  std::size_t popped = 0, timed = 0;
-  auto release_ahead = [&] {
-    return timed == 0 ? std::chrono::nanoseconds{0}
-                      : release_sum / static_cast<std::int64_t>(timed) * static_cast<std::int64_t>(frontier.size());
+  std::optional<Progress> first;  // the first viable ordering with the fewest stages: the schedule
+  std::vector<Ordering> found;
+  std::uint64_t visits = 0;
+  Progress p = search.start();
+  struct Frame {
+    Stages options;
+    std::uint64_t visit = 0;
+    Undo undo;
+    bool applied = false;
+    bool extended = false;
   };
-  while (!frontier.empty()) {
-    if (done_with && ++popped % 16 == 0) {
-      const auto t0 = Clock::now();
-      done_with.reset();
-      release_sum += Clock::now() - t0;
-      ++timed;
+  std::vector<Frame> stack;
+  std::vector<int> stage;
+  stack.push_back({Stages(search, p), visits++, {}, false, false});
+  // A complete ordering: the goal, then what it realises.
+  auto complete = [&](std::uint64_t visit) -> bool {
+    if (auto g = search.goal_holds(p)) {
+      search.note_failure(p, *g, {p.stages.size(), visit});
+      return true;
     }
-    done_with.emplace(std::move(frontier.front()));
-    frontier.pop_front();
-    Progress& p = *done_with;
-    if (p.done == n) {
-      if (auto g = search.goal_holds(p)) {
-        search.note_failure(p, *g);
+    ++out.stats.orderings;
+    record(search, p, union_rel);
+    if (!first || p.stages.size() < first->stages.size()) first = p;
+    if (found.size() < limits.max_orderings) {
+      found.push_back(p.stages);
+      return true;
+    }
+    limit_reached(out, fmt::format("more viable orderings than the limit of {} (raise it with --max-orderings)",
+                                   limits.max_orderings));
+    return false;
+  };
+  if (n == 0) complete(0);
+  else {
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      if (top.applied) {
+        search.revert(p, top.undo);
+        top.applied = false;
+      }
+      if (!top.options.next(stage)) {
+        if (!top.extended) ++out.stats.backtracks;
+        stack.pop_back();
         continue;
       }
-      ++out.stats.orderings;
-      record(search, p, union_rel);
-      if (!first) first = p;
-      if (out.orderings.size() < limits.max_orderings) out.orderings.push_back(p.stages);
-      else {
-        limit_reached(out, fmt::format("more viable orderings than the limit of {} (raise it with --max-orderings)",
-                                       limits.max_orderings));
-        break;
-      }
-      continue;
-    }
-    bool extended = false;
-    for (const std::vector<int>& stage : all_stages(search, p)) {
       if (limits.progress) limits.progress->fetch_add(1, std::memory_order_relaxed);
       if (++out.stats.nodes > limits.max_nodes) {
         limit_reached(out, fmt::format("the search tried {} partial orderings (raise the limit with --max-nodes)", limits.max_nodes));
-        frontier.clear();
         break;
       }
-      if (auto why = deadline.passed(release_ahead())) {
+      if (auto why = deadline.passed()) {
         limit_reached(out, std::move(*why));
-        frontier.clear();
         break;
       }
+      const FailureRank here{p.stages.size(), top.visit};
       StageDraft draft;
       if (auto f = search.check_stage(p, stage, &draft)) {
-        search.note_failure(p, *f);
+        search.note_failure(p, *f, here);
         continue;
       }
-      Progress q = p;
-      if (auto f = search.apply(q, stage, draft, nullptr)) {
-        search.note_failure(p, *f);
+      Undo u;
+      if (auto f = search.apply(p, stage, draft, &u)) {
+        search.note_failure(p, *f, here);
+        search.revert(p, u);
         continue;
       }
-      extended = true;
-      frontier.push_back(std::move(q));
-      if (frontier.size() > limits.max_frontier) {
+      top.extended = true;
+      top.undo = std::move(u);
+      top.applied = true;
+      const std::uint64_t visit = visits++;
+      if (p.done == n) {
+        if (!complete(visit)) break;
+        continue;
+      }
+      if (stack.size() >= limits.max_frontier) {
         limit_reached(out, fmt::format("more than {} partial orderings at once (raise the limit with --max-frontier)",
                                        limits.max_frontier));
-        frontier.clear();
         break;
       }
+      stack.push_back({Stages(search, p), visit, {}, false, false});
     }
-    if (!extended) ++out.stats.backtracks;
   }
-  if (out.orderings.empty()) {
+  if (found.empty()) {
     if (!out.limit) search.reject(out);
     return;
   }
+  std::stable_sort(found.begin(), found.end(), [](const Ordering& a, const Ordering& b) { return a.size() < b.size(); });
+  out.orderings = std::move(found);
   // The agent-dependent network: between primitives, what some viable ordering realises.
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
@@ -167,9 +202,9 @@ void derive_by_closure(const PlanModel& m, const Simulation& sim, const planner:
   NetworkPruning pruning(m, out);
   if (!relate_primitives(m, pruning) || !pruning.propagate()) return;
   OrderingSearch search(m, sim, out.network, initial);
-  breadth_first(search, limits, deadline, out);
+  enumerate(search, limits, deadline, out);
   // No ordering with the objects held as the plan holds them: again, setting some down.
-  if (search.retry_with_set_down(out)) breadth_first(search, limits, deadline, out);
+  if (search.retry_with_set_down(out)) enumerate(search, limits, deadline, out);
 }
 
 }  // namespace aip::translate::detail

@@ -335,22 +335,34 @@ void OrderingSearch::revert(Progress& p, Undo& u) {
   p.done -= u.stage.size();
 }
 
-void OrderingSearch::note_failure(const Progress& p, const Failure& f) {
+void OrderingSearch::note_failure(const Progress& p, const Failure& f, FailureRank rank) {
   if (!f.reason) return;
+  const Kept k{f, rank, noted_++};
+  // Keeps the `most` first of `kept` (by `before`); with `unique`, one of each message.
+  auto keep = [&](std::vector<Kept>& kept, std::size_t most, bool unique) {
+    if (unique) {
+      auto same = std::find_if(kept.begin(), kept.end(), [&](const Kept& g) { return g.failure.message == f.message; });
+      if (same != kept.end()) {
+        if (k.before(*same)) *same = k;
+        return;
+      }
+    }
+    kept.push_back(k);
+    if (kept.size() > most) {
+      kept.erase(std::max_element(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.before(b); }));
+    }
+  };
   // Two steps tried together that cannot be: a choice of the search, not a reason, unless
   // nothing else is found.
   if (f.kind == Rejection::Kind::simultaneity) {
-    if (simultaneous_.size() < 4) simultaneous_.push_back(f);
+    keep(simultaneous_, 4, false);
     return;
   }
   if (p.done > deepest_) {
     deepest_ = p.done;
     failures_.clear();
   }
-  if (p.done == deepest_ && failures_.size() < 8 &&
-      std::none_of(failures_.begin(), failures_.end(), [&](const Failure& g) { return g.message == f.message; })) {
-    failures_.push_back(f);
-  }
+  if (p.done == deepest_) keep(failures_, 8, true);
 }
 
 void OrderingSearch::accept(const Progress& p, AgentPlan& out) const {
@@ -495,11 +507,15 @@ bool OrderingSearch::retry_with_set_down(AgentPlan& out) {
 }
 
 void OrderingSearch::reject(AgentPlan& out) {
-  if (failures_.empty()) failures_ = simultaneous_;
-  if (failures_.empty()) failures_.push_back({Rejection::Kind::functional, -1, -1, "no order of the steps works for the agent", nullptr});
+  std::vector<Kept>& kept = failures_.empty() ? simultaneous_ : failures_;
+  std::sort(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.before(b); });
+  std::vector<Failure> reasons;
+  for (Kept& k : kept) reasons.push_back(std::move(k.failure));
+  kept.clear();
+  if (reasons.empty()) reasons.push_back({Rejection::Kind::functional, -1, -1, "no order of the steps works for the agent", nullptr});
   // A step translation would have inserted is no step of the plan a rejection can point at.
   auto planned = [&](int s) { return s >= 0 && !m_.is_inserted(s) ? s : -1; };
-  for (const Failure& f : failures_) {
+  for (const Failure& f : reasons) {
     Rejection r;
     r.kind = f.kind;
     r.step = planned(f.step);

@@ -24,7 +24,7 @@ namespace aip::translate {
 /// How the agent-dependent network is derived (§3.2).
 enum class Method : std::uint8_t {
   endpoint,  ///< begin- and end-sets level by level, then depth-first search for one ordering
-  closure,   ///< every primitive related to every other, then breadth-first search for all orderings
+  closure,   ///< every primitive related to every other, then an enumeration of all orderings
 };
 
 [[nodiscard]] std::string_view to_string(Method m);
@@ -32,7 +32,9 @@ enum class Method : std::uint8_t {
 struct TranslateLimits {
   std::uint64_t max_nodes = 200'000;   ///< partial orderings tried (both methods)
   std::size_t max_orderings = 10'000;  ///< closure: complete orderings kept
-  std::size_t max_frontier = 20'000;   ///< closure: partial orderings kept at once (memory)
+  /// closure: partial orderings kept at once, one per stage of the ordering the depth-first
+  /// enumeration is building (its memory)
+  std::size_t max_frontier = 20'000;
   std::size_t max_candidates = 64;     ///< free-variable bindings tried, per variable
   std::chrono::milliseconds timeout{0};  ///< wall clock of one translation (binding and search); 0: none
   /// Where set, a flag another thread or a signal handler raises to stop the translation (as
@@ -112,7 +114,9 @@ struct AgentPlan {
   std::vector<Pruning> pruned;
   /// endpoint: per plan step, the primitives that can start and finish it (empty for primitives).
   std::vector<std::vector<int>> begin_set, end_set;
-  std::vector<Ordering> orderings;  ///< closure: the viable orderings found, in breadth-first order
+  /// closure: the viable orderings found, by stage count, then in the order found (the
+  /// breadth-first order when none was left out)
+  std::vector<Ordering> orderings;
   TranslateStats stats;
 };
 

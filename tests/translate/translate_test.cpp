@@ -332,6 +332,14 @@ TEST(Translate, EndpointsOrderingIsAmongClosuresOnGeneratedHierarchies) {
       EXPECT_NE(std::find(closure.orderings.begin(), closure.orderings.end(), endpoint.stages), closure.orderings.end())
           << agent << "\n" << text;
       EXPECT_EQ(closure.orderings.front(), closure.stages);
+      // Listed as a breadth-first enumeration finds them: by stage count, each once.
+      EXPECT_TRUE(std::is_sorted(closure.orderings.begin(), closure.orderings.end(),
+                                 [](const Ordering& x, const Ordering& y) { return x.size() < y.size(); }))
+          << agent << "\n" << text;
+      std::vector<Ordering> unique = closure.orderings;
+      std::sort(unique.begin(), unique.end());
+      EXPECT_EQ(std::unique(unique.begin(), unique.end()), unique.end()) << agent << "\n" << text;
+      EXPECT_EQ(closure.stats.orderings, closure.orderings.size()) << agent << "\n" << text;
     }
   }
   EXPECT_GE(compared, 40);
@@ -432,9 +440,39 @@ TEST(TranslateBudget, AClosureThatCannotFinishInTimeStopsAtTheTimeLimitAndSaysSo
   o.limits.max_frontier = std::size_t{1} << 40U;
   o.limits.timeout = std::chrono::milliseconds{1};
   auto t = translate_text(free_holds(8), "deep", "puma-560", o);
-  EXPECT_FALSE(t->result.accepted);
   EXPECT_TRUE(stopped_by(t->result, "the time limit (1 ms) was reached")) << t->reasons();
   EXPECT_LT(t->result.stats.orderings, 40'320U);
+  // Whatever it found by then is a complete ordering (the enumeration is depth-first).
+  if (t->result.accepted) EXPECT_EQ(t->result.stages.size(), 16U);
+  EXPECT_EQ(t->result.accepted, !t->result.orderings.empty());
+}
+
+// A depth-first enumeration reaches a complete ordering after as many stages as it has, so a
+// node limit far below the breadth-first frontier's size still leaves a schedule, with the
+// list marked incomplete; a breadth-first one would have found none.
+TEST(TranslateBudget, AClosureStoppedByANodeLimitKeepsTheOrderingsItFound) {
+  TranslateOptions o = with(Method::closure);
+  o.limits.max_nodes = 100;
+  auto t = translate_text(free_holds(8), "deep", "puma-560", o);
+  EXPECT_TRUE(stopped_by(t->result, "the search tried 100 partial orderings")) << t->reasons();
+  ASSERT_TRUE(t->result.accepted) << t->reasons();
+  EXPECT_EQ(t->result.stages.size(), 16U);
+  EXPECT_GE(t->result.orderings.size(), 1U);
+  EXPECT_LT(t->result.orderings.size(), 40'320U);
+  EXPECT_EQ(t->result.orderings.front(), t->result.stages);
+}
+
+// The enumeration keeps one partial ordering per stage of the one it builds: a frontier limit
+// below the plan's stage count stops it, one above it never binds.
+TEST(TranslateBudget, TheFrontierLimitBoundsTheOrderingBeingBuilt) {
+  TranslateOptions o = with(Method::closure);
+  o.limits.max_frontier = 4;
+  auto low = translate_text(free_holds(3), "deep", "puma-560", o);
+  EXPECT_TRUE(stopped_by(low->result, "more than 4 partial orderings at once")) << low->reasons();
+  o.limits.max_frontier = 7;
+  auto high = translate_text(free_holds(3), "deep", "puma-560", o);
+  EXPECT_FALSE(high->result.limit) << high->reasons();
+  EXPECT_EQ(high->result.orderings.size(), 6U);
 }
 
 TEST(TranslateBudget, ARaisedCancelFlagStopsEitherMethodAsInterrupted) {

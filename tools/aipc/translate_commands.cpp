@@ -189,10 +189,10 @@ void add_translation_options(CLI::App* c, TranslateArgs& a) {
   c->add_option("FILE", a.files, ".aip files")->required();
   c->add_option("--problem", a.problem, "the problem to plan (needed when the files define several)");
   c->add_option("--method", a.method, "how the agent-dependent network is derived: endpoint (one ordering, depth-first) or "
-                                      "closure (every ordering, breadth-first)")
+                                      "closure (every ordering)")
       ->check(CLI::IsMember({"endpoint", "closure"}));
   c->add_option("--max-orderings", a.max_orderings, "closure: viable orderings enumerated at most (default 10000)");
-  c->add_option("--max-frontier", a.max_frontier, "closure: partial orderings kept at once (default 20000)");
+  c->add_option("--max-frontier", a.max_frontier, "closure: partial orderings kept at once, one per stage of the ordering being built (default 20000)");
 }
 
 void add_translate_commands(CLI::App& app, Driver& driver, int& exit_code) {

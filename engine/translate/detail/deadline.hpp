@@ -23,11 +23,9 @@ class Deadline {
   /// Why the translation must stop now: the flag was raised, or the time limit passed; nullopt
   /// while neither. Reads the clock at each call (a call per partial ordering costs far less
   /// than the ordering).
-  /// With `ahead`, the time limit counts as passed that much early: the time the caller needs
-  /// to stop once it stops (the closure method releasing its frontier).
-  [[nodiscard]] std::optional<std::string> passed(std::chrono::nanoseconds ahead = {}) const {
+  [[nodiscard]] std::optional<std::string> passed() const {
     if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) return std::string("interrupted");
-    if (timeout_.count() > 0 && std::chrono::steady_clock::now() + ahead >= at_)
+    if (timeout_.count() > 0 && std::chrono::steady_clock::now() >= at_)
       return fmt::format("the time limit ({} ms) was reached (raise it with --timeout)", timeout_.count());
     return std::nullopt;
   }

@@ -16,8 +16,8 @@ namespace aip::translate::detail {
 void derive_by_endpoint(const PlanModel& m, const Simulation& sim, const planner::State& initial,
                         const TranslateLimits& limits, const Deadline& deadline, AgentPlan& out);
 
-/// Every primitive related to every other, then a breadth-first enumeration of every viable
-/// ordering within the limits (closure.cpp).
+/// Every primitive related to every other, then an enumeration of every viable ordering within
+/// the limits, depth-first, reported as a breadth-first one would find it (closure.cpp).
 void derive_by_closure(const PlanModel& m, const Simulation& sim, const planner::State& initial,
                        const TranslateLimits& limits, const Deadline& deadline, AgentPlan& out);
 

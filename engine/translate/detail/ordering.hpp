@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -53,6 +54,18 @@ struct Undo {
   std::size_t journal = 0;
 };
 
+/// Where a failure was met, for `note_failure`: the stage count of the partial ordering it
+/// was met on and its rank among those of that stage count. The closure method's depth-first
+/// enumeration passes them so that the failures kept are those a breadth-first one would meet
+/// first; failures of equal rank keep the order they are noted in.
+struct FailureRank {
+  std::size_t level = 0;
+  std::uint64_t visit = 0;
+  friend bool operator<(const FailureRank& a, const FailureRank& b) {
+    return a.level != b.level ? a.level < b.level : a.visit < b.visit;
+  }
+};
+
 /// The machinery both methods share. It reads `network` (the agent-dependent network, pruned
 /// before the search starts) as it stands.
 class OrderingSearch {
@@ -91,8 +104,9 @@ class OrderingSearch {
   /// The goal, once every primitive is done.
   [[nodiscard]] std::optional<Failure> goal_holds(const Progress& p) const { return sim_.goal_holds(p.world); }
 
-  /// Keeps the deepest failures seen: the reasons given when no ordering is found.
-  void note_failure(const Progress& p, const Failure& f);
+  /// Keeps the deepest failures seen, the first (by rank, then as noted) of each message: the
+  /// reasons given when no ordering is found.
+  void note_failure(const Progress& p, const Failure& f, FailureRank rank = {});
 
   /// The schedule: the stages, each step on the arms the search chose, the spans of every step
   /// and the writes of each stage replayed.
@@ -128,9 +142,19 @@ class OrderingSearch {
   std::vector<std::vector<int>> blockers_;     ///< per primitive a: the primitives b that cannot follow it
   std::vector<std::vector<int>> constraints_;  ///< per plan step: the steps whose relation stages settle late
   Journal journal_;
+  // A failure kept, with where it was met: its rank and then the order it was noted in.
+  struct Kept {
+    Failure failure;
+    FailureRank rank;
+    std::uint64_t noted = 0;
+    [[nodiscard]] bool before(const Kept& o) const {
+      return rank < o.rank || (!(o.rank < rank) && noted < o.noted);
+    }
+  };
   std::size_t deepest_ = 0;
-  std::vector<Failure> failures_;
-  std::vector<Failure> simultaneous_;
+  std::uint64_t noted_ = 0;
+  std::vector<Kept> failures_;
+  std::vector<Kept> simultaneous_;
   bool set_down_ = false;
 };
 
