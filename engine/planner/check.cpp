@@ -331,6 +331,8 @@ class Executor {
 CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,
                        const std::vector<GroundCondition>& goals, const CheckOptions& options) {
   CheckResult out;
+  // Every part of the check counts against its limit, from here.
+  const temporal::Stop stop(options.limits.timeout, options.limits.cancel);
   std::mt19937_64 rng(options.seed);
   const temporal::Network& net = plan.network;
   if (net.size() != plan.steps.size()) {
@@ -338,13 +340,20 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
     return out;
   }
   // The first scenario as the search finds it; the others with one pair fixed at random first,
-  // so that they differ where the plan leaves a choice.
-  std::vector<std::pair<NodeId, NodeId>> open;
-  for (NodeId i = 0; i < net.size(); ++i) {
-    for (NodeId j = i + 1; j < net.size(); ++j) {
-      if (!net.get(i, j).is_base()) open.emplace_back(i, j);
+  // so that they differ where the plan leaves a choice: the pairs whose label is not one base
+  // relation, listed once the first scenario is found (over thousands of steps, a good part of
+  // a second: the deadline is read once a row).
+  std::optional<std::vector<std::pair<NodeId, NodeId>>> open;
+  auto list_open = [&] {
+    open.emplace();
+    for (NodeId i = 0; i < net.size(); ++i) {
+      if (stop.due()) return false;
+      for (NodeId j = i + 1; j < net.size(); ++j) {
+        if (!net.get(i, j).is_base()) open->emplace_back(i, j);
+      }
     }
-  }
+    return true;
+  };
   Executor exec(d, initial, plan, goals);
   // Each scenario is searched for first from the network as given, without closing it: the
   // planner keeps its network path-consistent, and closing a closed network (cubic in its size)
@@ -355,7 +364,6 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   // same closure as its closure with that pair fixed (the closure is the largest path-
   // consistent network within its input).
   std::optional<temporal::Network> closed;
-  const temporal::Stop stop(options.limits.timeout, options.limits.cancel);
   auto stopped = [&] {
     temporal::SearchResult r;
     r.verdict = temporal::Verdict::unknown;
@@ -371,11 +379,16 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
         start.constrain(fix->first.first, fix->first.second, fix->second);
         changed.push_back(fix->first);
       }
-      return temporal::find_scenario_from(start, changed, options.limits);
+      // The search's own time limit counts from its start: it is given what is left of the
+      // check's, so that all the scenarios together keep within it.
+      temporal::SearchLimits limits = options.limits;
+      if (limits.timeout.count() > 0) limits.timeout = stop.remaining();
+      return temporal::find_scenario_from(start, changed, limits);
     };
     temporal::SearchResult r = from(net);
     if (r.verdict == temporal::Verdict::inconsistent) return r;
     if (r.verdict == temporal::Verdict::consistent && realises(r.network, net)) return r;
+    if (stop.due()) return stopped();  // no time left to close the network and search again
     if (!closed) {
       closed = net;
       // Under the check's own limits: over thousands of steps this closure takes seconds.
@@ -400,8 +413,12 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       return out;
     }
     if (s > 0) {
-      if (open.empty()) break;
-      auto [i, j] = open[std::uniform_int_distribution<std::size_t>(0, open.size() - 1)(rng)];
+      if (!open && !list_open()) {
+        out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
+        return out;
+      }
+      if (open->empty()) break;
+      auto [i, j] = (*open)[std::uniform_int_distribution<std::size_t>(0, open->size() - 1)(rng)];
       std::vector<Base> bases;
       for (Base b : net.get(i, j)) bases.push_back(b);
       fix.emplace(temporal::Edge{i, j}, Relation(bases[std::uniform_int_distribution<std::size_t>(0, bases.size() - 1)(rng)]));

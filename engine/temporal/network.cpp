@@ -10,6 +10,22 @@ Network::Network(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) add_node(std::to_string(i));
 }
 
+Network::Network(const Network& other) { *this = other; }
+
+Network& Network::operator=(const Network& other) {
+  if (this == &other) return *this;
+  nodes_ = other.nodes_;
+  by_name_ = other.by_name_;
+  const std::size_t n = other.nodes_.size();
+  rel_.resize(n * n);  // keeps this one's allocation where it is large enough
+  for (std::size_t i = 0; i < n; ++i) {
+    std::copy_n(other.rel_.begin() + static_cast<std::ptrdiff_t>(i * other.stride_), n,
+                rel_.begin() + static_cast<std::ptrdiff_t>(i * n));
+  }
+  stride_ = n;
+  return *this;
+}
+
 void Network::grow(std::size_t capacity) {
   if (capacity <= stride_) return;
   std::vector<Relation> next(capacity * capacity, Relation::universal());
@@ -27,7 +43,9 @@ NodeId Network::add_node(std::string name, diag::SourceRange where) {
   if (nodes_.size() == stride_) grow(std::max<std::size_t>(8, stride_ * 2));
   by_name_.emplace(name, id);
   nodes_.push_back({std::move(name), where});
-  for (NodeId k = 0; k < id; ++k) set(k, id, Relation::universal());
+  // Every label outside the nodes' square is universal (grow fills new room so, truncate
+  // resets what it drops): the new row and column need nothing but their diagonal, and a
+  // node added to thousands costs no walk down a column.
   rel_[id * stride_ + id] = Base::equal;
   return id;
 }
@@ -39,6 +57,13 @@ std::optional<NodeId> Network::find(std::string_view name) const {
 }
 
 void Network::truncate(std::size_t n) {
+  const std::size_t size = nodes_.size();
+  if (n >= size) return;
+  // The dropped rows and columns go back to universal, as add_node expects of unused room.
+  for (std::size_t i = 0; i < size; ++i) {
+    const std::size_t from = i < n ? n : 0;
+    std::fill_n(rel_.begin() + static_cast<std::ptrdiff_t>(i * stride_ + from), size - from, Relation::universal());
+  }
   while (nodes_.size() > n) {
     by_name_.erase(nodes_.back().name);
     nodes_.pop_back();

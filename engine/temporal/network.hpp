@@ -29,9 +29,18 @@ class Network {
   Network() = default;
   /// A network of `n` nodes named "0" … "n-1" (as in GQR files), all pairs universal.
   explicit Network(std::size_t n);
+  /// A copy holds room for the nodes it has, not for those the original reserved or grew for
+  /// (a network that doubled to 4 096 rows for 3 000 nodes copies as 3 000²).
+  Network(const Network& other);
+  Network& operator=(const Network& other);
+  Network(Network&&) noexcept = default;
+  Network& operator=(Network&&) noexcept = default;
+  ~Network() = default;
 
   /// Makes room for `n` nodes at once, so that adding up to that many copies the matrix once.
   void reserve(std::size_t n) { grow(n); }
+  /// The nodes there is room for without copying the matrix.
+  [[nodiscard]] std::size_t capacity() const { return stride_; }
 
   /// Adds a node; names must be unique (returns the existing node if the name is taken).
   NodeId add_node(std::string name, diag::SourceRange where = {});

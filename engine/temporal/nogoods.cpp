@@ -16,13 +16,14 @@ void Nogoods::add(std::vector<Decision> literals) {
   };
   std::sort(literals.begin(), literals.end(), by_edge);
   // The same nogood again (a restart can find it twice) adds nothing.
-  const std::vector<std::uint32_t>& first = on_[index(literals.front().edge)];
-  for (std::uint32_t id : first) {
-    const std::vector<Decision>& other = all_[id].literals;
-    if (other.size() == literals.size() && std::equal(other.begin(), other.end(), literals.begin(), [](const auto& a, const auto& b) {
-          return a.edge == b.edge && a.part == b.part;
-        })) {
-      return;
+  if (const auto first = on_.find(index(literals.front().edge)); first != on_.end()) {
+    for (std::uint32_t id : first->second) {
+      const std::vector<Decision>& other = all_[id].literals;
+      if (other.size() == literals.size() && std::equal(other.begin(), other.end(), literals.begin(), [](const auto& a, const auto& b) {
+            return a.edge == b.edge && a.part == b.part;
+          })) {
+        return;
+      }
     }
   }
   const auto id = static_cast<std::uint32_t>(all_.size());
@@ -38,7 +39,9 @@ Nogoods::Outcome Nogoods::propagate(const Network& net, const std::vector<Edge>&
   Outcome out;
   ++calls_;
   for (Edge e : changed) {
-    for (std::uint32_t id : on_[index(e)]) {
+    const auto on = on_.find(index(e));
+    if (on == on_.end()) continue;
+    for (std::uint32_t id : on->second) {
       Nogood& g = all_[id];
       if (g.seen == calls_) continue;
       g.seen = calls_;

@@ -387,6 +387,15 @@ std::uint64_t luby(std::uint64_t i) {
 
 SearchResult search(Network net, std::span<const Edge> changed, bool want_scenario, SearchBudget& budget) {
   SearchResult result;
+  // The copy below is of the whole network (tens of MB at thousands of nodes): not past the
+  // deadline.
+  if (budget.stop().due()) {
+    budget.stopped();
+    result.verdict = Verdict::unknown;
+    result.limit_reached = budget.exhausted();
+    result.network = std::move(net);
+    return result;
+  }
   Network input = net;
   Searcher searcher(net, budget, result.stats);
   auto finish = [&](Verdict v) {

@@ -42,6 +42,32 @@ Network closure_of(const Network& net, bool* consistent = nullptr) {
   return c;
 }
 
+// A copy holds exactly the nodes and labels of its original, whatever room the original had
+// grown or reserved; and a copy or an assigned-to network grows again like any other.
+TEST(Network, CopiesKeepEveryLabelWhateverTheRoomTheOriginalHad) {
+  std::mt19937 rng(11);
+  for (std::size_t reserved : {0U, 5U, 64U}) {
+    Network a;
+    a.reserve(reserved);
+    for (int i = 0; i < 13; ++i) a.add_node("n" + std::to_string(i));  // grows past 8 rows
+    for (NodeId i = 0; i < a.size(); ++i) {
+      for (NodeId j = i + 1; j < a.size(); ++j) a.set(i, j, Relation(static_cast<Relation::Bits>(rng() % 8192)));
+    }
+    const Network b = a;
+    EXPECT_EQ(a, b);
+    Network c(3);
+    c = a;
+    EXPECT_EQ(a, c);
+    const NodeId n = c.add_node("extra");
+    EXPECT_EQ(c.get(n, n), Relation(Base::equal));
+    for (NodeId i = 0; i < n; ++i) {
+      EXPECT_EQ(c.get(i, n), Relation::universal());
+      for (NodeId j = 0; j < n; ++j) EXPECT_EQ(c.get(i, j), a.get(i, j)) << i << " " << j;
+    }
+    EXPECT_EQ(*b.find("n12"), 12U);
+  }
+}
+
 // --- the brute force itself ------------------------------------------------------------------------
 
 TEST(BruteForce, CountsEveryScenarioOfUniversalNetworks) {

@@ -3,6 +3,8 @@
 #include "aip/planner/detail/partial_plan.hpp"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -50,15 +52,22 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     return f;
   };
   const int first = static_cast<int>(steps_.size());
+  // Numbered by how many steps of that name the plan has, so that names do not depend on the
+  // branches the search tried and undid: counted once, then as the steps are added.
+  std::map<std::pair<const model::Task*, const model::Primitive*>, std::size_t> same;
+  for (const ExpansionNode& n : e.nodes) same.emplace(std::pair{n.task, n.primitive}, 0);
+  for (const PlanStep& x : steps_) {
+    if (auto it = same.find({x.task, x.primitive}); it != same.end()) ++it->second;
+  }
+  // Room for all of them at once, growing by at least half so that many small insertions do
+  // not copy the matrix each.
+  if (const std::size_t need = steps_.size() + e.nodes.size(); need > net_.capacity()) {
+    net_.reserve(std::max(need, net_.capacity() + net_.capacity() / 2));
+  }
   for (const ExpansionNode& n : e.nodes) {
     PlanStep s;
     const std::string base = n.task ? n.task->name : n.primitive->name;
-    // Numbered by how many steps of that name the plan has, so that names do not depend on
-    // the branches the search tried and undid.
-    const auto same = std::count_if(steps_.begin(), steps_.end(), [&](const PlanStep& x) {
-      return (x.task == n.task && x.primitive == n.primitive);
-    });
-    s.name = fmt::format("{}-{}", base, same + 1);
+    s.name = fmt::format("{}-{}", base, ++same[{n.task, n.primitive}]);
     s.primitive = n.primitive;
     s.task = n.task;
     s.parent = n.parent >= 0 ? first + n.parent : -1;

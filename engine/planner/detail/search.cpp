@@ -247,6 +247,10 @@ bool Search::finish(PlanResult& out) {
   Plan p = plan_.snapshot();
   std::vector<GroundCondition> goals;
   GroundPlan g = ground(d_, p, &goals);
+  if (stop_.due()) {  // the two copies above take tens of milliseconds at thousands of steps
+    plan_.rollback(m);
+    return false;
+  }
   // The independent check runs under the search's own deadline and flag: on a plan of
   // thousands of steps its scenario search is the longest part of planning.
   CheckOptions checking;

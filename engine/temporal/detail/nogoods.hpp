@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "aip/temporal/path_consistency.hpp"
@@ -20,7 +21,7 @@ struct Decision {
 /// label is within the decision's part, and is *refuted* when the two are disjoint.
 class Nogoods {
  public:
-  explicit Nogoods(NodeId n) : n_(n), on_(std::size_t{n} * n) {}
+  explicit Nogoods(NodeId n) : n_(n) {}
 
   /// Records a nogood (ignored when empty or when one of the same literals is recorded).
   void add(std::vector<Decision> literals);
@@ -49,7 +50,10 @@ class Nogoods {
 
   NodeId n_;
   std::vector<Nogood> all_;
-  std::vector<std::vector<std::uint32_t>> on_;  ///< per pair: the nogoods with a literal on it
+  /// Per pair with one: the nogoods with a literal on it. Few pairs have any, and a table of
+  /// every pair would be allocated (hundreds of MB at thousands of nodes) before the search
+  /// reads its deadline.
+  std::unordered_map<std::size_t, std::vector<std::uint32_t>> on_;
   std::uint64_t literals_ = 0;
   std::uint64_t calls_ = 0;
 };
