@@ -102,12 +102,24 @@ const std::vector<const Operator*>& Library::operators_for(Symbol attr) {
     for (std::size_t k = 0; k < op.abs.main_effects.size(); ++k) {
       if (op.abs.main_effects[k].fluent.attr == attr) op.mains.push_back(op.abs.main_at[k]);
     }
+    // Only the mains are read from here on: an operator is kept per object that can be its
+    // patient, and its abstraction was a third of what each held.
+    op.abs = {};
     if (op.mains.empty()) return;
     ops_.push_back(std::move(op));
     list.push_back(&ops_.back());
   };
+  // One variant per object that can be the patient: thousands of objects make thousands of
+  // expansions, so the deadline is read before each; past it the list is left as it is and
+  // the limit recorded (the search stops at it).
+  auto due = [&] {
+    if (limits_.stop == nullptr || !limits_.stop->due()) return false;
+    if (limit_.empty()) limit_ = limits_.stop->why();
+    return true;
+  };
   // Tasks first: a task brings the procedure around the action (getting there, holding it).
   for (const model::Task& t : d_.model.tasks) {
+    if (due()) return list;
     const Operator& base = typed(t);
     const Expansion& typed = base.exp;
     if (!typed.error.empty()) continue;
@@ -123,6 +135,7 @@ const std::vector<const Operator*>& Library::operators_for(Symbol attr) {
       for (const model::Instance* x : w_.objects) {
         if (x->is_agent || !object_gives(x, n.primitive)) continue;
         if (!variants.emplace(patient.id, x).second) continue;
+        if (due()) return list;
         if (v.restriction && !x->has(v.restriction)) continue;
         const ConstId c = d_.constants.object(x);
         std::vector<std::optional<ConstId>> args(t.params.size());
@@ -140,6 +153,7 @@ const std::vector<const Operator*>& Library::operators_for(Symbol attr) {
     if (p.patient < 0) continue;
     for (const model::Instance* x : w_.objects) {
       if (x->is_agent || !object_gives(x, &p)) continue;
+      if (due()) return list;
       std::vector<std::optional<ConstId>> args(p.params.size());
       args[static_cast<std::size_t>(p.patient)] = d_.constants.object(x);
       keep(Operator{fmt::format("{}({})", p.name, x->name), expand_primitive(d_, p, args), {}, {}}, false);

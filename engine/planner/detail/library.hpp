@@ -20,7 +20,7 @@ namespace aip::planner::detail {
 struct Operator {
   std::string name;
   Expansion exp;
-  Abstraction abs;
+  Abstraction abs;  ///< kept for a task at its declared types (`typed`); empty in the lists
   std::vector<std::pair<int, int>> mains;  ///< (node, effect) of its main effects
 };
 
