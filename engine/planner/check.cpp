@@ -1,4 +1,4 @@
-// The independent plan checker: ground steps, their network fixed to scenarios, every endpoint order executed.
+// The independent plan checker: ground steps, their network fixed to scenarios, each executed in the order of its endpoints.
 #include "aip/planner/check.hpp"
 
 #include <algorithm>
@@ -40,63 +40,68 @@ const std::array<std::array<int, 4>, temporal::base_count>& placements() {
   return table;
 }
 
-// True if `scenario` fixes every pair to one base relation of its label in `net` and some
-// order of the endpoints realises them all: the relations' endpoint equalities and orders
-// (each base relation orders the four endpoints of its pair completely), with every interval
-// starting before it ends, have no cycle and order no two points of one class.
-bool realises(const temporal::Network& scenario, const temporal::Network& net) {
-  const std::size_t n = net.size();
-  if (scenario.size() != n) return false;
-  std::vector<std::uint32_t> parent(2 * n);
-  std::iota(parent.begin(), parent.end(), 0U);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  // Each interval starts before it ends, and each pair adds at most its four cross orders
-  // (the orders within one interval are those already).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> less;
-  less.reserve(n + 2 * n * (n - 1));
-  for (std::uint32_t i = 0; i < n; ++i) less.emplace_back(2 * i, 2 * i + 1);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    for (std::uint32_t j = i + 1; j < n; ++j) {
-      const Relation r = scenario.get(i, j);
-      if (!r.is_base() || !(r & ~net.get(i, j)).is_empty()) return false;
-      const auto& p = placements()[static_cast<std::size_t>(r.first())];
-      const std::array<std::uint32_t, 4> point = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1};
-      for (std::size_t a = 0; a < 2; ++a) {
-        for (std::size_t c = 2; c < 4; ++c) {
-          if (p[a] == p[c]) parent[find(point[a])] = find(point[c]);
-          else if (p[a] < p[c]) less.emplace_back(point[a], point[c]);
-          else less.emplace_back(point[c], point[a]);
+// The order of two endpoints of an atomic network (point 2i is the start of interval i, 2i + 1
+// its end): negative, zero (they coincide) or positive, as the pair's base relation places them.
+int compare_points(const temporal::Network& scenario, std::uint32_t p, std::uint32_t q) {
+  const std::uint32_t i = p / 2, j = q / 2;
+  if (i == j) return p == q ? 0 : (p < q ? -1 : 1);
+  const auto& at = placements()[static_cast<std::size_t>(scenario.get(i, j).first())];
+  const int a = at[p % 2], c = at[2 + q % 2];
+  return a < c ? -1 : (a > c ? 1 : 0);
+}
+
+// The rank of each endpoint in the order the scenario fixes (points of one rank coincide), or
+// nullopt if no order realises it. Each base relation orders the four endpoints of its pair
+// completely, so a realisable scenario orders every two endpoints: the order is a total
+// preorder, found by sorting (a merge sort, which stays within bounds whatever the comparison
+// answers) and then verified pair by pair against every relation. Where no order realises the
+// scenario, the verification fails; where one does, the sort finds it.
+std::optional<std::vector<std::uint32_t>> endpoint_ranks(const temporal::Network& scenario) {
+  const auto points = static_cast<std::uint32_t>(2 * scenario.size());
+  std::vector<std::uint32_t> order(points), buffer(points);
+  std::iota(order.begin(), order.end(), 0U);
+  for (std::uint32_t width = 1; width < points; width *= 2) {
+    for (std::uint32_t lo = 0; lo < points; lo += 2 * width) {
+      const std::uint32_t mid = std::min(lo + width, points), hi = std::min(lo + 2 * width, points);
+      std::uint32_t x = lo, y = mid, k = lo;
+      while (x < mid && y < hi) buffer[k++] = compare_points(scenario, order[y], order[x]) < 0 ? order[y++] : order[x++];
+      while (x < mid) buffer[k++] = order[x++];
+      while (y < hi) buffer[k++] = order[y++];
+    }
+    order.swap(buffer);
+  }
+  std::vector<std::uint32_t> rank(points, 0);
+  for (std::uint32_t k = 1; k < points; ++k) {
+    const int c = compare_points(scenario, order[k - 1], order[k]);
+    if (c > 0) return std::nullopt;
+    rank[order[k]] = rank[order[k - 1]] + (c < 0 ? 1 : 0);
+  }
+  auto sign = [](std::int64_t v) { return v < 0 ? -1 : (v > 0 ? 1 : 0); };
+  for (std::uint32_t i = 0; i < scenario.size(); ++i) {
+    if (rank[2 * i] >= rank[2 * i + 1]) return std::nullopt;  // every interval starts before it ends
+    for (std::uint32_t j = i + 1; j < scenario.size(); ++j) {
+      for (std::uint32_t p : {2 * i, 2 * i + 1}) {
+        for (std::uint32_t q : {2 * j, 2 * j + 1}) {
+          if (compare_points(scenario, p, q) != sign(std::int64_t{rank[p]} - std::int64_t{rank[q]})) return std::nullopt;
         }
       }
     }
   }
-  std::vector<std::vector<std::uint32_t>> successors(2 * n);
-  std::vector<std::uint32_t> indegree(2 * n, 0);
-  for (auto [a, b] : less) {
-    const std::uint32_t ra = find(a), rb = find(b);
-    if (ra == rb) return false;
-    successors[ra].push_back(rb);
-    ++indegree[rb];
-  }
-  std::vector<std::uint32_t> ready;
-  std::size_t classes = 0, ordered = 0;
-  for (std::uint32_t x = 0; x < 2 * n; ++x) {
-    if (find(x) != x) continue;
-    ++classes;
-    if (indegree[x] == 0) ready.push_back(x);
-  }
-  while (!ready.empty()) {
-    const std::uint32_t x = ready.back();
-    ready.pop_back();
-    ++ordered;
-    for (std::uint32_t y : successors[x]) {
-      if (--indegree[y] == 0) ready.push_back(y);
+  return rank;
+}
+
+// True if `scenario` fixes every pair to one base relation of its label in `net` and some
+// order of the endpoints realises them all.
+bool realises(const temporal::Network& scenario, const temporal::Network& net) {
+  const std::size_t n = net.size();
+  if (scenario.size() != n) return false;
+  for (NodeId i = 0; i < n; ++i) {
+    for (NodeId j = i + 1; j < n; ++j) {
+      const Relation r = scenario.get(i, j);
+      if (!r.is_base() || !(r & ~net.get(i, j)).is_empty()) return false;
     }
   }
-  return ordered == classes;
+  return endpoint_ranks(scenario).has_value();
 }
 
 class Executor {
@@ -117,65 +122,28 @@ class Executor {
     }
   }
 
-  // The endpoint classes of a scenario (points of one class coincide) and their order edges.
-  void build(const temporal::Network& scenario) {
-    const std::size_t n = plan_.steps.size();
-    parent_.resize(2 * n);
-    std::iota(parent_.begin(), parent_.end(), 0U);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> less;
-    for (std::uint32_t i = 0; i < n; ++i) less.emplace_back(2 * i, 2 * i + 1);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      for (std::uint32_t j = i + 1; j < n; ++j) {
-        const Base b = scenario.get(i, j).first();
-        const auto& p = placements()[static_cast<std::size_t>(b)];
-        const std::array<std::uint32_t, 4> point = {2 * i, 2 * i + 1, 2 * j, 2 * j + 1};
-        for (int a = 0; a < 4; ++a) {
-          for (int c = 0; c < 4; ++c) {
-            if (p[static_cast<std::size_t>(a)] == p[static_cast<std::size_t>(c)] && a < c) {
-              unite(point[static_cast<std::size_t>(a)], point[static_cast<std::size_t>(c)]);
-            } else if (p[static_cast<std::size_t>(a)] < p[static_cast<std::size_t>(c)]) {
-              less.emplace_back(point[static_cast<std::size_t>(a)], point[static_cast<std::size_t>(c)]);
-            }
-          }
-        }
-      }
+  // The instants of a scenario in order, each with the endpoints at it (in point order); false
+  // if no order of the endpoints realises it.
+  bool build(const temporal::Network& scenario) {
+    instants_.clear();
+    const std::optional<std::vector<std::uint32_t>> rank = endpoint_ranks(scenario);
+    if (!rank) return false;
+    for (std::uint32_t p = 0; p < rank->size(); ++p) {
+      const std::uint32_t r = (*rank)[p];
+      if (r >= instants_.size()) instants_.resize(r + 1);
+      instants_[r].push_back(p);
     }
-    successors_.assign(2 * n, {});
-    indegree_.assign(2 * n, 0);
-    for (auto [a, b] : less) {
-      const std::uint32_t ra = find(a), rb = find(b);
-      successors_[ra].push_back(rb);
-      ++indegree_[rb];
-    }
+    return true;
   }
 
-  // Executes one random linear order of the classes; an empty string if every condition held.
-  std::string run(std::mt19937_64& rng) {
-    const std::size_t points = parent_.size();
-    std::vector<std::vector<std::uint32_t>> members(points);
-    for (std::uint32_t p = 0; p < points; ++p) members[find(p)].push_back(p);
-    std::vector<std::uint32_t> indegree = indegree_, ready;
-    for (std::uint32_t p = 0; p < points; ++p) {
-      if (find(p) == p && indegree[p] == 0) ready.push_back(p);
-    }
+  // Executes the plan in the scenario's order of instants: an empty string if every condition
+  // held.
+  std::string run() {
     State state = initial_;
     running_.clear();
-    std::size_t done = 0;
-    while (!ready.empty()) {
-      std::uniform_int_distribution<std::size_t> pick(0, ready.size() - 1);
-      const std::size_t k = pick(rng);
-      const std::uint32_t cls = ready[k];
-      ready[k] = ready.back();
-      ready.pop_back();
-      if (std::string f = event(members[cls], state); !f.empty()) return f;
-      ++done;
-      for (std::uint32_t s : successors_[cls]) {
-        if (--indegree[s] == 0) ready.push_back(s);
-      }
+    for (const std::vector<std::uint32_t>& points : instants_) {
+      if (std::string f = event(points, state); !f.empty()) return f;
     }
-    std::size_t classes = 0;
-    for (std::uint32_t p = 0; p < points; ++p) classes += find(p) == p ? 1 : 0;
-    if (done != classes) return "the endpoints of the scenario are cyclic";
     for (const GroundCondition& g : goals_) {
       if (!holds(g, state)) return fmt::format("the goal {} does not hold at the end", g.text);
     }
@@ -305,22 +273,11 @@ class Executor {
     return have && satisfies(d_.constants, *have, c.op, c.value);
   }
 
-  std::uint32_t find(std::uint32_t p) {
-    while (parent_[p] != p) p = parent_[p] = parent_[parent_[p]];
-    return p;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
   const Domain& d_;
   const State& initial_;
   const GroundPlan& plan_;
   const std::vector<GroundCondition>& goals_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::vector<std::uint32_t>> successors_;
-  std::vector<std::uint32_t> indegree_;
+  std::vector<std::vector<std::uint32_t>> instants_;  ///< per instant of the scenario, its endpoints
   std::vector<std::uint32_t> running_;  ///< steps that have started, keep conditions and have not ended
   std::vector<ConstId> objects_;        ///< the world's objects, in the order interned
   std::map<std::string, Symbol> attrs_;
@@ -438,13 +395,15 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       }
       continue;
     }
-    exec.build(r.network);
-    for (std::size_t o = 0; o < std::max<std::size_t>(1, options.orders); ++o) {
-      ++out.orders;
-      if (std::string f = exec.run(rng); !f.empty()) {
-        out.failure = f;
-        return out;
-      }
+    // The scenario orders every two endpoints: one order to execute.
+    if (!exec.build(r.network)) {
+      out.failure = "the endpoints of the scenario are cyclic";
+      return out;
+    }
+    ++out.orders;
+    if (std::string f = exec.run(); !f.empty()) {
+      out.failure = f;
+      return out;
     }
   }
   out.ok = true;

@@ -51,15 +51,14 @@ struct GroundPlan {
 
 struct CheckOptions {
   std::size_t scenarios = 4;       ///< scenarios of the network tried (the first always)
-  std::size_t orders = 4;          ///< random linear orders of endpoints per scenario
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;          ///< chooses the pair fixed first for each scenario after the first
   temporal::SearchLimits limits{200'000, {}};
 };
 
 struct CheckResult {
   bool ok = false;
   std::string failure;        ///< what went wrong, in the first order that failed
-  std::size_t orders = 0;     ///< linear orders executed
+  std::size_t orders = 0;     ///< endpoint orders executed: one per scenario (a scenario orders every two endpoints)
 };
 
 [[nodiscard]] CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,

@@ -63,7 +63,6 @@ TEST_P(RoundTrip, ExportSolveMapBackCheck) {
   EXPECT_LE(lifted.ordered, n * (n - 1) / 2);
   planner::CheckOptions thorough;
   thorough.scenarios = 16;
-  thorough.orders = 16;
   planner::CheckResult pc = planner::check_plan(d, world.initial, partial, goals, thorough);
   EXPECT_TRUE(pc.ok) << pc.failure;
   if (std::string(s.problem) == "replace-boards-2-and-7") {

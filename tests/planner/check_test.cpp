@@ -2,9 +2,11 @@
 // random sequential plans.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include "aip/planner/check.hpp"
+#include "aip/temporal/composition.hpp"
 
 namespace aip::planner {
 namespace {
@@ -179,6 +181,94 @@ TEST(CheckPlan, AgreesWithDirectSimulationOnSequentialPlans) {
   }
   EXPECT_GT(passed, 50);
   EXPECT_GT(failed, 50);
+}
+
+// Networks with one base relation per pair (any of the thirteen) over up to three steps: the
+// check executes the one order of endpoints the relations fix. The oracle places the endpoints
+// on 0..5 every way there is, finds one placement that realises every relation (none: the
+// network is inconsistent, no plan) and executes the steps instant by instant: the effects of
+// the steps ending there (two different values for one attribute are a conflict), then the
+// conditions of those starting there, then the goal at the end.
+TEST(CheckPlan, AgreesWithBruteForcePlacementsOnAtomicNetworks) {
+  Fixture f;
+  std::mt19937_64 rng(23);
+  const std::vector<std::string> attrs = {"p", "q"};
+  int passed = 0, failed = 0, inconsistent = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 2);
+    GroundPlan p;
+    State init;
+    for (const std::string& a : attrs) init.set(f.fluent(a), rng() % 2 ? f.yes : f.no);
+    for (int s = 0; s < n; ++s) {
+      GroundStep step{"s" + std::to_string(s), {}, {}};
+      if (rng() % 2) step.conditions.push_back(f.needs(attrs[rng() % 2], rng() % 2 ? f.yes : f.no));
+      if (rng() % 3 != 0) step.effects.push_back({f.fluent(attrs[rng() % 2]), rng() % 2 ? f.yes : f.no});
+      p.steps.push_back(step);
+    }
+    p.network = temporal::Network(static_cast<std::size_t>(n));
+    for (int a = 0; a < n; ++a) {
+      for (int b = a + 1; b < n; ++b) {
+        p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b),
+                      Relation(static_cast<Base>(rng() % temporal::base_count)));
+      }
+    }
+    // A placement realising every relation.
+    std::vector<int> at(static_cast<std::size_t>(2 * n), 0);
+    std::optional<std::vector<int>> placed;
+    const int points = 2 * n;
+    long all = 1;
+    for (int k = 0; k < points; ++k) all *= points;
+    for (long code = 0; code < all; ++code) {
+      long c = code;
+      for (int k = 0; k < points; ++k, c /= points) at[static_cast<std::size_t>(k)] = static_cast<int>(c % points);
+      bool ok = true;
+      for (int a = 0; a < n && ok; ++a) {
+        const auto sa = at[static_cast<std::size_t>(2 * a)], ea = at[static_cast<std::size_t>(2 * a + 1)];
+        ok = sa < ea;
+        for (int b = a + 1; b < n && ok; ++b) {
+          const auto sb = at[static_cast<std::size_t>(2 * b)], eb = at[static_cast<std::size_t>(2 * b + 1)];
+          ok = sb < eb && temporal::relate(sa, ea, sb, eb) ==
+                              p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).first();
+        }
+      }
+      if (ok) {
+        placed = at;
+        break;
+      }
+    }
+    std::vector<GroundCondition> goals;
+    if (rng() % 2) goals.push_back(f.needs(attrs[rng() % 2], rng() % 2 ? f.yes : f.no));
+    bool expect = placed.has_value();
+    if (placed) {
+      State state = init;
+      for (int t = 0; t < points && expect; ++t) {
+        std::vector<std::pair<Fluent, ConstId>> writes;
+        for (int s = 0; s < n; ++s) {
+          if ((*placed)[static_cast<std::size_t>(2 * s + 1)] != t) continue;
+          for (const auto& [fl, v] : p.steps[static_cast<std::size_t>(s)].effects) {
+            for (const auto& [g, w] : writes) expect = expect && !(g == fl && w != v);
+            writes.emplace_back(fl, v);
+          }
+        }
+        for (const auto& [fl, v] : writes) state.set(fl, v);
+        for (int s = 0; s < n; ++s) {
+          if ((*placed)[static_cast<std::size_t>(2 * s)] != t) continue;
+          for (const GroundCondition& c : p.steps[static_cast<std::size_t>(s)].conditions) {
+            expect = expect && state.get(c.fluent) == std::optional<ConstId>(c.value);
+          }
+        }
+      }
+      for (const GroundCondition& g : goals) expect = expect && state.get(g.fluent) == std::optional<ConstId>(g.value);
+    } else {
+      ++inconsistent;
+    }
+    CheckResult c = check_plan(f.d, init, p, goals);
+    EXPECT_EQ(c.ok, expect) << "trial " << trial << ": " << c.failure;
+    (expect ? passed : failed) += 1;
+  }
+  EXPECT_GT(passed, 30);
+  EXPECT_GT(failed, 30);
+  EXPECT_GT(inconsistent, 10);
 }
 
 }  // namespace

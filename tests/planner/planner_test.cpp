@@ -45,7 +45,6 @@ void expect_checked(const Planned& p) {
   GroundPlan g = ground(*p.domain, p.result.plan, &goals);
   CheckOptions many;
   many.scenarios = 12;
-  many.orders = 8;
   many.seed = 99;
   CheckResult c = check_plan(*p.domain, p.world.initial, g, goals, many);
   EXPECT_TRUE(c.ok) << c.failure;

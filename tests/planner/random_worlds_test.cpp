@@ -227,7 +227,6 @@ Outcome plan(const Description& d) {
     GroundPlan g = ground(domain, out.result.plan, &goals);
     CheckOptions many;
     many.scenarios = 8;
-    many.orders = 8;
     many.seed = 7;
     CheckResult c = check_plan(domain, world.initial, g, goals, many);
     out.checked = c.ok;
