@@ -427,7 +427,7 @@ class Expander {
           for (const Literal& l : *ls) {
             if (l.binding || l.op != Op::eq) continue;
             Fluent f = resolve(l.fluent);
-            if (std::any_of(written.begin(), written.end(), [&](const Fluent& w) { return may_alias(resolve(w), f); })) {
+            if (std::any_of(written.begin(), written.end(), [&](const Fluent& w) { return may_alias_resolved(w, f, find); })) {
               continue;
             }
             Term v = find(l.value);
@@ -518,11 +518,14 @@ class Expander {
         for (const Literal& l : *ls) {
           if (l.binding || l.op != Op::eq) continue;
           const Fluent f = resolve(l.fluent);
+          // At most one leaf is the last writer (two would each end before the other), so the
+          // leaves are looked at from the consumer back: in a sequence the nearest one is it,
+          // and a hierarchy of thousands of leaves costs one scan a condition, not one a leaf.
           std::optional<Term> given;
-          for (std::size_t p = 0; p < out_.nodes.size() && !given; ++p) {
+          for (std::size_t p = out_.nodes.size(); p-- > 0 && !given;) {
             if (p == c || !out_.nodes[p].primitive || !within(rel(p, c), ends_before_start)) continue;
             for (const Effect& e : out_.nodes[p].effects) {
-              if (!(resolve(e.fluent) == f) || !last_writer(p, c, f, find)) continue;
+              if (!same_resolved(e.fluent, f, find) || !last_writer(p, c, f, find)) continue;
               given = find(e.value);
               break;
             }
@@ -540,6 +543,25 @@ class Expander {
     return changed;
   }
 
+  // `g`, its variables resolved by `find`, is `f` (which is resolved); no copy of `g` made.
+  template <class Find>
+  static bool same_resolved(const Fluent& g, const Fluent& f, const Find& find) {
+    if (g.attr != f.attr || g.args.size() != f.args.size()) return false;
+    for (std::size_t i = 0; i < g.args.size(); ++i) {
+      if (!(find(g.args[i]) == f.args[i])) return false;
+    }
+    return true;
+  }
+  // may_alias of `g` resolved by `find` and `f`, without copying `g`.
+  template <class Find>
+  static bool may_alias_resolved(const Fluent& g, const Fluent& f, const Find& find) {
+    if (g.attr != f.attr || g.args.size() != f.args.size()) return false;
+    for (std::size_t i = 0; i < g.args.size(); ++i) {
+      if (!unifiable(find(g.args[i]), f.args[i])) return false;
+    }
+    return true;
+  }
+
   // Leaf p is the last step that may write f before leaf c: every other leaf that may write it
   // ends before p ends, or no earlier than c ends (c's conditions hold while it runs).
   template <class Find>
@@ -551,9 +573,7 @@ class Expander {
     for (std::size_t w = 0; w < out_.nodes.size(); ++w) {
       if (w == p || w == c || !out_.nodes[w].primitive) continue;
       for (const Effect& x : out_.nodes[w].effects) {
-        Fluent g = x.fluent;
-        for (Term& a : g.args) a = find(a);
-        if (!may_alias(g, f)) continue;
+        if (!may_alias_resolved(x.fluent, f, find)) continue;
         if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), ends_no_earlier)) return false;
       }
     }
