@@ -90,6 +90,118 @@ std::optional<std::vector<std::uint32_t>> endpoint_ranks(const temporal::Network
   return rank;
 }
 
+// What a relation says of the order of each endpoint of its first interval against each of its
+// second's (x1 y1, x1 y2, x2 y1, x2 y2): a mask of < (1), = (2) and > (4), the union over its
+// base relations; and whether it is convex, the set of all base relations those four masks
+// allow, none of them "<, >" (Allen's convex relations are those point constraints of <, ≤, =,
+// ≥, > say exactly).
+struct PointMasks {
+  std::array<std::uint8_t, 4> mask{};
+  bool convex = false;
+};
+
+const std::vector<PointMasks>& point_masks() {
+  static const std::vector<PointMasks> table = [] {
+    std::vector<PointMasks> t(std::size_t{1} << temporal::base_count);
+    auto order = [](int a, int c) { return static_cast<std::uint8_t>(a < c ? 1 : (a == c ? 2 : 4)); };
+    auto orders = [&](std::size_t b) {
+      const auto& at = placements()[b];
+      return std::array<std::uint8_t, 4>{order(at[0], at[2]), order(at[0], at[3]), order(at[1], at[2]), order(at[1], at[3])};
+    };
+    for (std::size_t bits = 1; bits < t.size(); ++bits) {
+      PointMasks& m = t[bits];
+      for (std::size_t b = 0; b < temporal::base_count; ++b) {
+        if ((bits >> b & 1U) == 0) continue;
+        const auto o = orders(b);
+        for (std::size_t k = 0; k < 4; ++k) m.mask[k] = static_cast<std::uint8_t>(m.mask[k] | o[k]);
+      }
+      std::size_t allowed = 0;
+      for (std::size_t b = 0; b < temporal::base_count; ++b) {
+        const auto o = orders(b);
+        bool in = true;
+        for (std::size_t k = 0; k < 4; ++k) in = in && (m.mask[k] & o[k]) != 0;
+        if (in) allowed |= std::size_t{1} << b;
+      }
+      m.convex = allowed == bits && std::none_of(m.mask.begin(), m.mask.end(), [](std::uint8_t x) { return x == 5; });
+    }
+    return t;
+  }();
+  return table;
+}
+
+// A scenario of a network whose labels are all convex, found without search: every label is
+// then what its endpoints' point constraints (<, ≤, =) say, so ordering the endpoints by those
+// constraints (equal points merged, then a topological order of the rest) and reading each
+// pair's base relation off that order satisfies every label. nullopt if some label is not
+// convex or the constraints have a cycle (the search then decides). On the plans of a rack of
+// boards this replaces a search that propagates over the whole network once per pair it fixes.
+std::optional<temporal::Network> convex_scenario(const temporal::Network& net) {
+  const std::size_t n = net.size();
+  const std::vector<PointMasks>& masks = point_masks();
+  std::vector<std::uint32_t> parent(2 * n);
+  std::iota(parent.begin(), parent.end(), 0U);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (NodeId i = 0; i < n; ++i) {
+    for (NodeId j = i + 1; j < n; ++j) {
+      const PointMasks& m = masks[net.get(i, j).bits()];
+      if (!m.convex) return std::nullopt;
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (m.mask[k] == 2) parent[find(2 * i + static_cast<std::uint32_t>(k / 2))] = find(2 * j + static_cast<std::uint32_t>(k % 2));
+      }
+    }
+  }
+  std::vector<std::vector<std::uint32_t>> after(2 * n);  // p → the points no earlier than p
+  std::vector<std::uint32_t> before(2 * n, 0);           // how many points p must follow
+  auto edge = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    after[a].push_back(b);
+    ++before[b];
+    return true;
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!edge(2 * i, 2 * i + 1)) return std::nullopt;
+    for (std::uint32_t j = i + 1; j < n; ++j) {
+      const PointMasks& m = masks[net.get(i, j).bits()];
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const std::uint32_t x = 2 * i + k / 2, y = 2 * j + k % 2;
+        const std::uint8_t mk = m.mask[k];
+        if (mk == 1 || mk == 3) {
+          if (!edge(x, y) && mk == 1) return std::nullopt;
+        } else if (mk == 4 || mk == 6) {
+          if (!edge(y, x) && mk == 4) return std::nullopt;
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> rank(2 * n, 0), ready;
+  std::size_t classes = 0, placed = 0;
+  for (std::uint32_t p = 0; p < 2 * n; ++p) {
+    if (find(p) != p) continue;
+    ++classes;
+    if (before[p] == 0) ready.push_back(p);
+  }
+  for (std::size_t head = 0; head < ready.size(); ++head) {
+    const std::uint32_t p = ready[head];
+    rank[p] = static_cast<std::uint32_t>(placed++);
+    for (std::uint32_t q : after[p]) {
+      if (--before[q] == 0) ready.push_back(q);
+    }
+  }
+  if (placed != classes) return std::nullopt;  // a cycle of ≤: left to the search
+  temporal::Network scenario = net;
+  for (NodeId i = 0; i < n; ++i) {
+    for (NodeId j = i + 1; j < n; ++j) {
+      const auto r = [&](std::uint32_t p) { return static_cast<int>(rank[find(p)]); };
+      scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));
+    }
+  }
+  return scenario;
+}
+
 // True if `scenario` fixes every pair to one base relation of its label in `net` and some
 // order of the endpoints realises them all.
 bool realises(const temporal::Network& scenario, const temporal::Network& net) {
@@ -335,6 +447,12 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       if (fix) {
         start.constrain(fix->first.first, fix->first.second, fix->second);
         changed.push_back(fix->first);
+      }
+      if (std::optional<temporal::Network> quick = convex_scenario(start)) {
+        temporal::SearchResult r;
+        r.verdict = temporal::Verdict::consistent;
+        r.network = std::move(*quick);
+        return r;
       }
       // The search's own time limit counts from its start: it is given what is left of the
       // check's, so that all the scenarios together keep within it.

@@ -2,6 +2,7 @@
 // random sequential plans.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <optional>
 #include <random>
 
@@ -269,6 +270,52 @@ TEST(CheckPlan, AgreesWithBruteForcePlacementsOnAtomicNetworks) {
   EXPECT_GT(passed, 30);
   EXPECT_GT(failed, 30);
   EXPECT_GT(inconsistent, 10);
+}
+
+// Any labels (convex or not, thirteen bases or one) over three steps that do nothing: the
+// plan passes exactly when some placement of the endpoints realises every label, which the
+// check finds by ordering the endpoints (convex labels) or by search (the others).
+TEST(CheckPlan, FindsAScenarioExactlyWhenSomePlacementRealisesEveryLabel) {
+  Fixture f;
+  std::mt19937_64 rng(41);
+  int consistent = 0, inconsistent = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    constexpr int n = 3, points = 2 * n;
+    GroundPlan p;
+    for (int s = 0; s < n; ++s) p.steps.push_back({"s" + std::to_string(s), {}, {}});
+    p.network = temporal::Network(n);
+    for (int a = 0; a < n; ++a) {
+      for (int b = a + 1; b < n; ++b) {
+        // Labels of one to four bases, so that the sample holds both verdicts.
+        Relation r;
+        for (std::uint64_t k = 0, m = 1 + rng() % 4; k < m; ++k) r = r | Relation(static_cast<Base>(rng() % temporal::base_count));
+        p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b), r);
+      }
+    }
+    bool realisable = false;
+    std::array<int, points> at{};
+    long all = 1;
+    for (int k = 0; k < points; ++k) all *= points;
+    for (long code = 0; code < all && !realisable; ++code) {
+      long c = code;
+      for (int k = 0; k < points; ++k, c /= points) at[static_cast<std::size_t>(k)] = static_cast<int>(c % points);
+      bool ok = true;
+      for (int a = 0; a < n && ok; ++a) {
+        ok = at[static_cast<std::size_t>(2 * a)] < at[static_cast<std::size_t>(2 * a + 1)];
+        for (int b = a + 1; b < n && ok; ++b) {
+          const Base base = temporal::relate(at[static_cast<std::size_t>(2 * a)], at[static_cast<std::size_t>(2 * a + 1)],
+                                             at[static_cast<std::size_t>(2 * b)], at[static_cast<std::size_t>(2 * b + 1)]);
+          ok = p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).contains(base);
+        }
+      }
+      realisable = ok;
+    }
+    const CheckResult c = check_plan(f.d, State{}, p, {});
+    EXPECT_EQ(c.ok, realisable) << "trial " << trial << ": " << c.failure;
+    ++(realisable ? consistent : inconsistent);
+  }
+  EXPECT_GT(consistent, 40);
+  EXPECT_GT(inconsistent, 40);
 }
 
 }  // namespace
