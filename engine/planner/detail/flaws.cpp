@@ -34,8 +34,8 @@ std::string_view to_string(Choice::Kind k) {
 Flaw Flaws::select() {
   const Bindings& b = plan_.bindings();
   std::optional<std::size_t> separable;
-  for (std::size_t i = 0; i < plan_.threats().size(); ++i) {
-    if (plan_.threats()[i].done) continue;
+  const Pending& threats = plan_.pending_threats();
+  for (std::size_t i = threats.next(0); i < plan_.threats().size(); i = threats.next(i + 1)) {
     const int e = threat_effect(plan_.threats()[i]);
     if (e < 0) {
       plan_.set_threat_done(i);  // no longer possible: orders and bindings only narrow
@@ -51,9 +51,9 @@ Flaw Flaws::select() {
   }
   std::optional<std::size_t> best;
   std::size_t best_count = ~std::size_t{0};
-  for (std::size_t i = plan_.open().size(); i-- > 0;) {
+  const Pending& pending = plan_.pending_open();
+  for (std::size_t i = pending.previous(plan_.open().size()); i < plan_.open().size(); i = pending.previous(i)) {
     const Open& o = plan_.open()[i];
-    if (o.done) continue;
     if (o.lit.binding && o.cases.empty()) return {Flaw::Kind::open, i};
     // A quantified condition's member is decided once the plain conditions are (which of its
     // cases is cheapest depends on the steps they bring), unless at most one of its cases can

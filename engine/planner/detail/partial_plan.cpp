@@ -132,7 +132,10 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     }
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
-    for (int k : found) threats_.push_back({k, static_cast<int>(s), false});
+    for (int k : found) {
+      threats_.push_back({k, static_cast<int>(s), false});
+      pending_threats_.push(true);
+    }
     found.clear();
     for (const Effect& x : step.effects) {
       for (const EffectAt& w : effects_on(x.fluent.attr)) {
@@ -155,7 +158,10 @@ int PartialPlan::add_link(int producer, int effect, int consumer, const Literal&
   links_by_attr_[l.fluent.attr].push_back(k);
   int last = -1;
   for (const EffectAt& w : effects_on(l.fluent.attr)) {
-    if (w.step != last) threats_.push_back({k, w.step, false});
+    if (w.step != last) {
+      threats_.push_back({k, w.step, false});
+      pending_threats_.push(true);
+    }
     last = w.step;
   }
   return k;
@@ -164,6 +170,7 @@ int PartialPlan::add_link(int producer, int effect, int consumer, const Literal&
 void PartialPlan::add_open(int step, const Literal& l, bool precondition, std::vector<int> after) {
   open_by_attr_[l.fluent.attr].push_back(open_.size());
   open_.push_back(Open{step, l, precondition, std::move(after), false, {}, nullptr, nullptr});
+  pending_open_.push(true);
 }
 
 void PartialPlan::add_quantified(int step, const Quantified& q) {
@@ -173,6 +180,7 @@ void PartialPlan::add_quantified(int step, const Quantified& q) {
            m.cases, q.origin, m.object};
     // Not indexed by attribute: what an insertion gives is counted on plain conditions only.
     open_.push_back(std::move(o));
+    pending_open_.push(true);
   }
 }
 
@@ -191,11 +199,13 @@ const std::vector<std::size_t>& PartialPlan::open_on(Symbol attr) const {
 void PartialPlan::set_open_done(std::size_t i) {
   journal_.push_back({Undo::open_done, static_cast<std::uint32_t>(i), open_[i].done});
   open_[i].done = true;
+  pending_open_.set(i, false);
 }
 
 void PartialPlan::set_threat_done(std::size_t i) {
   journal_.push_back({Undo::threat_done, static_cast<std::uint32_t>(i), threats_[i].done});
   threats_[i].done = true;
+  pending_threats_.set(i, false);
 }
 
 void PartialPlan::set_clash_done(std::size_t i) {
@@ -232,9 +242,15 @@ void PartialPlan::rollback(const Mark& m) {
   while (journal_.size() > m.journal) {
     const Entry& e = journal_.back();
     switch (e.kind) {
-      case Undo::open_done: open_[e.index].done = e.old; break;
+      case Undo::open_done:
+        open_[e.index].done = e.old;
+        pending_open_.set(e.index, !e.old);
+        break;
       case Undo::link_active: links_[e.index].active = e.old; break;
-      case Undo::threat_done: threats_[e.index].done = e.old; break;
+      case Undo::threat_done:
+        threats_[e.index].done = e.old;
+        pending_threats_.set(e.index, !e.old);
+        break;
       case Undo::clash_done: clashes_[e.index].done = e.old; break;
     }
     journal_.pop_back();
@@ -252,7 +268,9 @@ void PartialPlan::rollback(const Mark& m) {
     while (!list.empty() && list.back() >= m.open) list.pop_back();
   }
   open_.resize(m.open);
+  pending_open_.truncate(m.open);
   threats_.resize(m.threats);
+  pending_threats_.truncate(m.threats);
   clashes_.resize(m.clashes);
   resolutions_.resize(m.resolutions);
   interferences_.resize(m.interferences);

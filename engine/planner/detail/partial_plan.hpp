@@ -44,6 +44,51 @@ struct Clash {
   bool done = false;
 };
 
+/// Which items of a list are not done, as a bitset: the planner's flaw selection runs over
+/// thousands of threats and open conditions per refinement, most of them done, and skips them
+/// 64 at a time.
+class Pending {
+ public:
+  void push(bool pending) {
+    if (size_ % 64 == 0) words_.push_back(0);
+    set(size_++, pending);
+  }
+  void set(std::size_t i, bool pending) {
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    words_[i / 64] = pending ? (words_[i / 64] | bit) : (words_[i / 64] & ~bit);
+  }
+  /// Drops the items from `n` on.
+  void truncate(std::size_t n) {
+    if (n >= size_) return;
+    size_ = n;
+    words_.resize((n + 63) / 64);
+    if (n % 64 != 0) words_.back() &= (std::uint64_t{1} << (n % 64)) - 1;
+  }
+  /// The first pending item at or after `from`, or the size.
+  [[nodiscard]] std::size_t next(std::size_t from) const {
+    for (std::size_t w = from / 64; w < words_.size(); ++w) {
+      std::uint64_t bits = words_[w];
+      if (w == from / 64) bits &= ~std::uint64_t{0} << (from % 64);
+      if (bits != 0) return w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+    }
+    return size_;
+  }
+  /// The last pending item before `before`, or the size if there is none.
+  [[nodiscard]] std::size_t previous(std::size_t before) const {
+    for (std::size_t w = before / 64 + 1; w-- > 0;) {
+      if (w >= words_.size()) continue;
+      std::uint64_t bits = words_[w];
+      if (w == before / 64) bits &= (std::uint64_t{1} << (before % 64)) - 1;
+      if (bits != 0) return w * 64 + 63 - static_cast<std::size_t>(std::countl_zero(bits));
+    }
+    return size_;
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+  std::size_t size_ = 0;
+};
+
 class PartialPlan {
  public:
   /// Where the plan stood: the sizes of its lists and journals.
@@ -108,6 +153,9 @@ class PartialPlan {
   };
   [[nodiscard]] const std::vector<EffectAt>& effects_on(Symbol attr) const;
   [[nodiscard]] const std::vector<Threat>& threats() const { return threats_; }
+  /// The threats and open conditions not done, to walk them without the done ones.
+  [[nodiscard]] const Pending& pending_threats() const { return pending_threats_; }
+  [[nodiscard]] const Pending& pending_open() const { return pending_open_; }
   [[nodiscard]] const std::vector<Clash>& clashes() const { return clashes_; }
 
   [[nodiscard]] Mark mark() const;
@@ -133,6 +181,7 @@ class PartialPlan {
   std::unordered_map<Symbol, std::vector<EffectAt>> effects_by_attr_;  ///< the steps' effects, by attribute
   std::unordered_map<Symbol, std::vector<int>> links_by_attr_;        ///< links, by their condition's attribute
   std::vector<Threat> threats_;
+  Pending pending_open_, pending_threats_;  ///< in step with open_ and threats_
   std::vector<Clash> clashes_;
   std::vector<Interference> interferences_;
   std::vector<Resolution> resolutions_;
