@@ -68,6 +68,16 @@ const Library::Facts* Library::facts(Symbol attr) const {
   return it == facts_.end() ? nullptr : &it->second;
 }
 
+std::span<const Library::Facts::value_type> Library::facts_on(Symbol attr, ConstId first) const {
+  const Facts* all = facts(attr);
+  if (all == nullptr) return {};
+  // Sorted by their arguments: those with none first, then by the first.
+  auto key = [](const Facts::value_type& f) { return f.first.args.empty() ? -1 : std::int64_t{f.first.args[0].id}; };
+  const auto lo = std::partition_point(all->begin(), all->end(), [&](const auto& f) { return key(f) < std::int64_t{first}; });
+  const auto hi = std::partition_point(lo, all->end(), [&](const auto& f) { return key(f) <= std::int64_t{first}; });
+  return {lo, hi};
+}
+
 // A task at its declared types, expanded and abstracted once whatever the attributes asked for.
 const Operator& Library::typed(const model::Task& t) {
   auto [it, fresh] = typed_.try_emplace(&t);

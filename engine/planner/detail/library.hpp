@@ -39,6 +39,8 @@ class Library {
 
   /// The initial facts on an attribute, in a fixed order, or null.
   [[nodiscard]] const Facts* facts(Symbol attr) const;
+  /// Those of them on object `first` (their first argument): a contiguous part of the list.
+  [[nodiscard]] std::span<const Facts::value_type> facts_on(Symbol attr, ConstId first) const;
 
   /// Calls f(operator, main) for each main effect of an operator that can give `l` as the
   /// plan binds it, in library order, until f returns false. The library grows on demand:

@@ -1,6 +1,7 @@
 // Open conditions: how many ways there are to give one, what they are (reuse of a step's
 // effect, an initial fact, insertion of an operator, or a binding), and establishing it by one.
 #include <algorithm>
+#include <span>
 
 #include "aip/planner/detail/flaws.hpp"
 #include "aip/planner/relations.hpp"
@@ -31,10 +32,14 @@ std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
     }
   }
   if (o.after.empty() && n < cap) {
-    if (const Library::Facts* facts = lib_.facts(l.fluent.attr)) {
-      for (const auto& [f, v] : *facts) {
-        if (fact_gives(f, v, l) && ++n >= cap) break;
-      }
+    // On an object already chosen, only the facts on it can give it (a count: the order of
+    // looking does not matter).
+    const Term object = l.fluent.args.empty() ? Term::var(0) : plan_.bindings().resolve(l.fluent.args[0]);
+    std::span<const Library::Facts::value_type> facts;
+    if (!object.is_var()) facts = lib_.facts_on(l.fluent.attr, object.id);
+    else if (const Library::Facts* all = lib_.facts(l.fluent.attr)) facts = *all;
+    for (const auto& [f, v] : facts) {
+      if (fact_gives(f, v, l) && ++n >= cap) break;
     }
   }
   if (n > 0) return n;
