@@ -23,7 +23,7 @@ enum class Restarts : std::uint8_t { none, geometric, luby };
 /// How the consistency search runs (not a bound: it changes no verdict, only the time to it).
 struct SearchStrategy {
   Restarts restarts = Restarts::geometric;
-  std::uint64_t cutoff = 10;  ///< backtracks before the first restart; the Luby sequence's unit
+  std::uint64_t cutoff = 25;  ///< backtracks before the first restart; the Luby sequence's unit (docs/temporal.md)
   double growth = 1.5;        ///< geometric: each run's cutoff is the last one's times this
   /// Ties between equally good pairs to split are broken by a generator seeded with this after
   /// the first restart (the first run breaks them by order, so a network decided before any
