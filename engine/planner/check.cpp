@@ -78,7 +78,7 @@ std::optional<std::vector<std::uint32_t>> endpoint_ranks(const temporal::Network
   }
   auto sign = [](std::int64_t v) { return v < 0 ? -1 : (v > 0 ? 1 : 0); };
   for (std::uint32_t i = 0; i < scenario.size(); ++i) {
-    if (rank[2 * i] >= rank[2 * i + 1]) return std::nullopt;  // every interval starts before it ends
+    if (rank[std::size_t{2} * i] >= rank[std::size_t{2} * i + 1]) return std::nullopt;  // every interval starts before it ends
     for (std::uint32_t j = i + 1; j < scenario.size(); ++j) {
       for (std::uint32_t p : {2 * i, 2 * i + 1}) {
         for (std::uint32_t q : {2 * j, 2 * j + 1}) {

@@ -31,7 +31,7 @@ void PartialPlan::start(const World& w) {
   net_.add_node("init");
   net_.add_node("goal");
   net_.set(init_step, goal_step, ends_before_start);
-  objects_ = w.objects;
+  objects_ = {w.objects.begin(), w.objects.end()};
   for (const Literal& g : w.goals) {
     steps_[goal_step].subgoals.push_back(g);
     add_open(goal_step, g, false);
@@ -175,7 +175,7 @@ void PartialPlan::add_open(int step, const Literal& l, bool precondition, std::v
 
 void PartialPlan::add_quantified(int step, const Quantified& q) {
   for (const QuantifiedMember& m : q.members) {
-    if (std::find(objects_.begin(), objects_.end(), m.object) == objects_.end() || m.cases.empty()) continue;
+    if (!objects_.contains(m.object) || m.cases.empty()) continue;
     Open o{step, m.cases.front().empty() ? Literal{} : m.cases.front().front(), q.origin->precondition, {}, false,
            m.cases, q.origin, m.object};
     // Not indexed by attribute: what an insertion gives is counted on plain conditions only.

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "aip/planner/detail/bindings.hpp"
@@ -173,7 +174,9 @@ class PartialPlan {
   };
 
   Bindings bindings_;
-  std::vector<const model::Instance*> objects_;  ///< the world's, which quantified conditions range over
+  /// The world's objects, which quantified conditions range over (a set: a condition over every
+  /// object of a kind looks each member up, thousands with thousands of objects).
+  std::unordered_set<const model::Instance*> objects_;
   std::vector<PlanStep> steps_;
   std::vector<CausalLink> links_;
   std::vector<Open> open_;
