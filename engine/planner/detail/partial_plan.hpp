@@ -4,6 +4,8 @@
 // back to a mark.
 #pragma once
 
+#include <bit>
+#include <cstdint>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
