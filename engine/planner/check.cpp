@@ -193,27 +193,28 @@ std::optional<temporal::Network> convex_scenario(const temporal::Network& net) {
   }
   if (placed != classes) return std::nullopt;  // a cycle of ≤: left to the search
   temporal::Network scenario = net;
+  const auto r = [&](std::uint32_t p) { return static_cast<int>(rank[find(p)]); };
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
-      const auto r = [&](std::uint32_t p) { return static_cast<int>(rank[find(p)]); };
       scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));
     }
   }
   return scenario;
 }
 
-// True if `scenario` fixes every pair to one base relation of its label in `net` and some
-// order of the endpoints realises them all.
-bool realises(const temporal::Network& scenario, const temporal::Network& net) {
+// The ranks of the endpoints (endpoint_ranks) if `scenario` fixes every pair to one base
+// relation of its label in `net` and some order of the endpoints realises them all; nullopt if
+// not.
+std::optional<std::vector<std::uint32_t>> realised_ranks(const temporal::Network& scenario, const temporal::Network& net) {
   const std::size_t n = net.size();
-  if (scenario.size() != n) return false;
+  if (scenario.size() != n) return std::nullopt;
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
       const Relation r = scenario.get(i, j);
-      if (!r.is_base() || !(r & ~net.get(i, j)).is_empty()) return false;
+      if (!r.is_base() || !(r & ~net.get(i, j)).is_empty()) return std::nullopt;
     }
   }
-  return endpoint_ranks(scenario).has_value();
+  return endpoint_ranks(scenario);
 }
 
 class Executor {
@@ -234,18 +235,15 @@ class Executor {
     }
   }
 
-  // The instants of a scenario in order, each with the endpoints at it (in point order); false
-  // if no order of the endpoints realises it.
-  bool build(const temporal::Network& scenario) {
+  // The instants of a scenario in order, each with the endpoints at it (in point order), from
+  // the ranks of its endpoints (endpoint_ranks).
+  void build(const std::vector<std::uint32_t>& rank) {
     instants_.clear();
-    const std::optional<std::vector<std::uint32_t>> rank = endpoint_ranks(scenario);
-    if (!rank) return false;
-    for (std::uint32_t p = 0; p < rank->size(); ++p) {
-      const std::uint32_t r = (*rank)[p];
+    for (std::uint32_t p = 0; p < rank.size(); ++p) {
+      const std::uint32_t r = rank[p];
       if (r >= instants_.size()) instants_.resize(r + 1);
       instants_[r].push_back(p);
     }
-    return true;
   }
 
   // Executes the plan in the scenario's order of instants: an empty string if every condition
@@ -439,7 +437,10 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
     r.limit_reached = stop.why();
     return r;
   };
+  // The ranks of the endpoints of the scenario `search` last found, computed as it is verified.
+  std::optional<std::vector<std::uint32_t>> ranks;
   auto search = [&](std::optional<std::pair<temporal::Edge, Relation>> fix) {
+    ranks.reset();
     auto from = [&](const temporal::Network& base) {
       if (stop.due()) return stopped();  // the copy below is of the whole network
       temporal::Network start = base;
@@ -462,7 +463,7 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
     };
     temporal::SearchResult r = from(net);
     if (r.verdict == temporal::Verdict::inconsistent) return r;
-    if (r.verdict == temporal::Verdict::consistent && realises(r.network, net)) return r;
+    if (r.verdict == temporal::Verdict::consistent && (ranks = realised_ranks(r.network, net))) return r;
     if (stop.due()) return stopped();  // no time left to close the network and search again
     if (!closed) {
       closed = net;
@@ -479,16 +480,16 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
         return r;
       }
     }
-    return from(*closed);
+    r = from(*closed);
+    if (r.verdict == temporal::Verdict::consistent) ranks = endpoint_ranks(r.network);
+    return r;
   };
   for (std::size_t s = 0; s < std::max<std::size_t>(1, options.scenarios); ++s) {
     std::optional<std::pair<temporal::Edge, Relation>> fix;
-    if (s > 0 && stop.due()) {  // each scenario search sets up arrays the size of the network first
-      out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
-      return out;
-    }
     if (s > 0) {
-      if (!open && !list_open()) {
+      // Each scenario search sets up arrays the size of the network first, and listing the
+      // open pairs reads the deadline as it goes.
+      if (stop.due() || (!open && !list_open())) {
         out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
         return out;
       }
@@ -514,10 +515,11 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       continue;
     }
     // The scenario orders every two endpoints: one order to execute.
-    if (!exec.build(r.network)) {
+    if (!ranks) {
       out.failure = "the endpoints of the scenario are cyclic";
       return out;
     }
+    exec.build(*ranks);
     ++out.orders;
     if (std::string f = exec.run(); !f.empty()) {
       out.failure = f;

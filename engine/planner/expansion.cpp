@@ -77,13 +77,18 @@ bool same_condition(const Literal& a, const Literal& b) {
   return a.binding == b.binding && a.fluent == b.fluent && a.op == b.op && a.value == b.value;
 }
 
-// Two fluents that some binding of their variables makes one.
-bool may_alias(const Fluent& a, const Fluent& b) {
+// Two fluents that some binding of their variables makes one, `a`'s arguments taken through
+// `find` (the expansion's merged variables) without copying `a`.
+template <class Find>
+bool may_alias(const Fluent& a, const Fluent& b, const Find& find) {
   if (a.attr != b.attr || a.args.size() != b.args.size()) return false;
   for (std::size_t i = 0; i < a.args.size(); ++i) {
-    if (!unifiable(a.args[i], b.args[i])) return false;
+    if (!unifiable(find(a.args[i]), b.args[i])) return false;
   }
   return true;
+}
+bool may_alias(const Fluent& a, const Fluent& b) {
+  return may_alias(a, b, [](const Term& t) { return t; });
 }
 
 struct WorkItem {
@@ -427,7 +432,7 @@ class Expander {
           for (const Literal& l : *ls) {
             if (l.binding || l.op != Op::eq) continue;
             Fluent f = resolve(l.fluent);
-            if (std::any_of(written.begin(), written.end(), [&](const Fluent& w) { return may_alias_resolved(w, f, find); })) {
+            if (std::any_of(written.begin(), written.end(), [&](const Fluent& w) { return may_alias(w, f, find); })) {
               continue;
             }
             Term v = find(l.value);
@@ -552,15 +557,6 @@ class Expander {
     }
     return true;
   }
-  // may_alias of `g` resolved by `find` and `f`, without copying `g`.
-  template <class Find>
-  static bool may_alias_resolved(const Fluent& g, const Fluent& f, const Find& find) {
-    if (g.attr != f.attr || g.args.size() != f.args.size()) return false;
-    for (std::size_t i = 0; i < g.args.size(); ++i) {
-      if (!unifiable(find(g.args[i]), f.args[i])) return false;
-    }
-    return true;
-  }
 
   // Leaf p is the last step that may write f before leaf c: every other leaf that may write it
   // ends before p ends, or no earlier than c ends (c's conditions hold while it runs).
@@ -573,7 +569,7 @@ class Expander {
     for (std::size_t w = 0; w < out_.nodes.size(); ++w) {
       if (w == p || w == c || !out_.nodes[w].primitive) continue;
       for (const Effect& x : out_.nodes[w].effects) {
-        if (!may_alias_resolved(x.fluent, f, find)) continue;
+        if (!may_alias(x.fluent, f, find)) continue;
         if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), ends_no_earlier)) return false;
       }
     }

@@ -1,8 +1,8 @@
 // The closure method (§3.2): every primitive related to every other, then an enumeration of
 // every viable ordering, stage by stage, within the limits; the agent-dependent
 // network keeps between primitives what some viable ordering realises.
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 
 #include <fmt/format.h>
 
