@@ -17,6 +17,7 @@ void Bindings::reset(const VarSpace& vars) {
   for (std::size_t v = 0; v < vars_.vars.size(); ++v) restriction_[v] = vars_.vars[v].restriction;
   neq_.clear();
   journal_.clear();
+  ++changes_;
 }
 
 VarId Bindings::fresh(const VarInfo& info) {
@@ -48,6 +49,7 @@ bool Bindings::unify(Term a, Term b) {
   if (a == b) return true;
   if (!a.is_var() && !b.is_var()) return false;
   if (!a.is_var()) std::swap(a, b);  // a is a variable
+  ++changes_;
   if (!b.is_var()) {
     if (!has_characteristic(d_, b.id, restriction_[a.id]) && restriction_[a.id]) return false;
     journal_.push_back({Undo::value, a.id, 0, value_[a.id], nullptr});
@@ -76,6 +78,7 @@ bool Bindings::unify_fluents(const Fluent& a, const Fluent& b) {
 bool Bindings::keep_apart(Term a, Term b) {
   if (resolve(a) == resolve(b)) return false;
   neq_.emplace_back(a, b);
+  ++changes_;
   return true;
 }
 
@@ -123,6 +126,7 @@ bool Bindings::necessarily_satisfies(Term v, Op op, Term want) const {
 }
 
 void Bindings::rollback(const Mark& m) {
+  if (journal_.size() > m.journal || neq_.size() > m.neq || vars_.vars.size() > m.vars) ++changes_;
   while (journal_.size() > m.journal) {
     const Entry& e = journal_.back();
     switch (e.kind) {

@@ -5,6 +5,7 @@
 // search returns to a mark without copying.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <utility>
@@ -55,6 +56,10 @@ class Bindings {
   [[nodiscard]] bool necessarily_satisfies(Term v, Op op, Term want) const;
 
   [[nodiscard]] Mark mark() const { return {journal_.size(), neq_.size(), vars_.vars.size()}; }
+  /// Counts the changes to what terms may stand for (unions, values, restrictions,
+  /// separations, and undoing any), so that what is computed from the bindings can be kept
+  /// while it stays the same. A fresh variable changes nothing about the others.
+  [[nodiscard]] std::uint64_t changes() const { return changes_; }
   void rollback(const Mark& m);
 
   /// For explanations: the variables on the way from `v` to its class's root, root included.
@@ -81,6 +86,7 @@ class Bindings {
   std::vector<const model::Characteristic*> restriction_;
   std::vector<std::pair<Term, Term>> neq_;
   std::vector<Entry> journal_;
+  std::uint64_t changes_ = 0;
 };
 
 }  // namespace aip::planner::detail

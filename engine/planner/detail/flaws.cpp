@@ -36,7 +36,7 @@ Flaw Flaws::select() {
   std::optional<std::size_t> separable;
   const Pending& threats = plan_.pending_threats();
   for (std::size_t i = threats.next(0); i < plan_.threats().size(); i = threats.next(i + 1)) {
-    const int e = threat_effect(plan_.threats()[i]);
+    const int e = plan_.threat_effect(plan_.threats()[i]);
     if (e < 0) {
       plan_.set_threat_done(i);  // no longer possible: orders and bindings only narrow
       continue;
@@ -58,7 +58,7 @@ Flaw Flaws::select() {
     // A quantified condition's member is decided once the plain conditions are (which of its
     // cases is cheapest depends on the steps they bring), unless at most one of its cases can
     // hold with the step's other conditions: then it is forced, or a dead end, now.
-    const std::size_t n = o.cases.empty() ? count_alternatives(o, best_count) : open_cases(o);
+    const std::size_t n = o.cases.empty() ? count_alternatives(i, best_count) : open_cases(o);
     if (n < best_count) {
       best = i, best_count = n;
       if (n == 0) break;
@@ -70,7 +70,7 @@ Flaw Flaws::select() {
   // decide most of them, and an order chosen before them is a guess.
   for (std::size_t i = 0; i < plan_.clashes().size(); ++i) {
     if (plan_.clashes()[i].done) continue;
-    if (clash_effects(plan_.clashes()[i]).first < 0) {
+    if (plan_.clash_effects(plan_.clashes()[i]).first < 0) {
       plan_.set_clash_done(i);  // no longer possible
       continue;
     }

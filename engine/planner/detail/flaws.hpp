@@ -57,17 +57,14 @@ class Flaws {
   /// that then runs out of choices has not shown there is no plan.
   [[nodiscard]] bool hit_step_limit() const { return hit_step_limit_; }
 
-  /// The effect of the threat's step that may defeat its link, or -1.
-  [[nodiscard]] int threat_effect(const Threat& th) const;
-  /// The effects of the clash's steps that may give one fluent different values at one
-  /// instant, or (-1, -1).
-  [[nodiscard]] std::pair<int, int> clash_effects(const Clash& c) const;
-
  private:
   /// The count of an open condition nothing can give now but that some action may write.
   static constexpr std::size_t deferred = ~std::size_t{0} - 1;
 
   // Open conditions (open_conditions.cpp).
+  /// The count of open condition `i`'s ways (exact below `cap`; at or above it, only that
+  /// it is not below), kept from an earlier selection while nothing it depends on changed.
+  std::size_t count_alternatives(std::size_t i, std::size_t cap);
   std::size_t count_alternatives(const Open& o, std::size_t cap);
   std::vector<Choice> alternatives_open(std::size_t i);
   std::vector<Choice> alternatives_cases(const Open& o);
@@ -83,7 +80,6 @@ class Flaws {
   [[nodiscard]] bool loops(int step, const Literal& l) const;
 
   // Threats and clashes (threats.cpp).
-  [[nodiscard]] temporal::Relation protected_until(int consumer) const;
   std::vector<Choice> alternatives_threat(const Threat& th);
   bool apply_threat(std::size_t i, const Choice& c);
   [[nodiscard]] bool is_precondition(const CausalLink& k) const;
@@ -94,6 +90,17 @@ class Flaws {
   Library& lib_;
   std::size_t max_steps_;
   bool hit_step_limit_ = false;
+  /// count_alternatives' answers by open condition, with the plan's clock and the bindings'
+  /// count when found. Orders and bindings only narrow and steps are only added until the
+  /// plan goes back, so an answer stays right while neither changed what it depends on: in a
+  /// hierarchy whose steps the expansion ordered, a selection reads thousands of them instead
+  /// of counting each condition's ways among thousands of steps.
+  struct Count {
+    std::size_t n = 0, cap = 0;
+    std::uint64_t at = 0, bindings = 0;
+    bool known = false;
+  };
+  std::vector<Count> counts_;
 };
 
 }  // namespace aip::planner::detail

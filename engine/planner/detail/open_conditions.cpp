@@ -18,19 +18,34 @@ using relations::ends_before_start;
 // action may write, is deferred: a step inserted for another reason may give it (pcb's push
 // needs its slot free, which only pulling the old board does, as a side effect). It is taken
 // up last. One that no action can write is a dead end: 0.
+std::size_t Flaws::count_alternatives(std::size_t i, std::size_t cap) {
+  const Open& o = plan_.open()[i];
+  const std::uint64_t bindings = plan_.bindings().changes();
+  if (i < counts_.size()) {
+    const Count& c = counts_[i];
+    // Exact below the cap it was counted with; at or above it, still so for a lower cap.
+    if (c.known && c.bindings == bindings && !plan_.changed_since(c.at, o) && (c.n < c.cap || cap <= c.cap)) return c.n;
+  } else {
+    counts_.resize(plan_.open().size());
+  }
+  const std::uint64_t at = plan_.clock();
+  const std::size_t n = count_alternatives(o, cap);
+  counts_[i] = {n, cap, at, bindings, true};
+  return n;
+}
+
 std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
   std::size_t n = 0;
   const Literal& l = o.lit;
-  // The effects on its attribute, newest step first, counted a whole step at a time.
-  const std::vector<PartialPlan::EffectAt>& on = plan_.effects_on(l.fluent.attr);
-  for (std::size_t k = on.size(); k-- > 0 && n < cap;) {
-    const auto s = static_cast<std::size_t>(on[k].step);
-    n += step_gives(s, plan_.steps()[s].effects[static_cast<std::size_t>(on[k].effect)], o) ? 1 : 0;
-    while (k > 0 && on[k - 1].step == on[k].step) {
-      --k;
-      n += step_gives(s, plan_.steps()[s].effects[static_cast<std::size_t>(on[k].effect)], o) ? 1 : 0;
-    }
-  }
+  // The effects that may write it, newest step first, counted a whole step at a time.
+  int last_step = -1;
+  plan_.visit_writers(l.fluent, [&](const PartialPlan::EffectAt& w) {
+    if (w.step != last_step && n >= cap) return false;
+    last_step = w.step;
+    const auto s = static_cast<std::size_t>(w.step);
+    n += step_gives(s, plan_.steps()[s].effects[static_cast<std::size_t>(w.effect)], o) ? 1 : 0;
+    return true;
+  });
   if (o.after.empty() && n < cap) {
     // On an object already chosen, only the facts on it can give it (a count: the order of
     // looking does not matter).
@@ -67,22 +82,22 @@ std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
 std::size_t Flaws::cost(const Open& o, const Literal& l) const {
   if (l.binding) return 0;
   Open one{o.step, l, o.precondition, {}, false, {}, nullptr, nullptr};
-  const std::vector<PartialPlan::EffectAt>& on = plan_.effects_on(l.fluent.attr);
   auto effect = [&](const PartialPlan::EffectAt& w) -> const Effect& {
     return plan_.step(w.step).effects[static_cast<std::size_t>(w.effect)];
   };
-  for (const PartialPlan::EffectAt& w : on) {
-    if (step_gives(static_cast<std::size_t>(w.step), effect(w), one)) return 0;
-  }
+  bool given = false;
+  plan_.visit_writers(l.fluent, [&](const PartialPlan::EffectAt& w) {
+    given = step_gives(static_cast<std::size_t>(w.step), effect(w), one);
+    return !given;
+  });
+  if (given) return 0;
   // An initial fact that a step of the plan may undo would have to be given again.
   const Bindings& b = plan_.bindings();
   bool undone = false;
-  for (const PartialPlan::EffectAt& w : on) {
-    if (b.possibly_same(effect(w).fluent, l.fluent) && !b.possibly_satisfies(effect(w).value, l.op, l.value)) {
-      undone = true;
-      break;
-    }
-  }
+  plan_.visit_writers(l.fluent, [&](const PartialPlan::EffectAt& w) {
+    undone = b.possibly_same(effect(w).fluent, l.fluent) && !b.possibly_satisfies(effect(w).value, l.op, l.value);
+    return !undone;
+  });
   if (const Library::Facts* facts = lib_.facts(l.fluent.attr); facts && !undone) {
     for (const auto& [f, v] : *facts) {
       if (fact_gives(f, v, l)) return 0;
@@ -146,17 +161,13 @@ std::vector<Choice> Flaws::alternatives_open(std::size_t i) {
     return out;
   }
   // Reuse: the newest steps first, which keeps the work on one object together.
-  const std::vector<PartialPlan::EffectAt>& on = plan_.effects_on(l.fluent.attr);
-  for (std::size_t end = on.size(); end > 0;) {
-    std::size_t begin = end - 1;
-    while (begin > 0 && on[begin - 1].step == on[end - 1].step) --begin;
-    for (std::size_t k = begin; k < end; ++k) {
-      const auto s = static_cast<std::size_t>(on[k].step);
-      if (!step_gives(s, plan_.steps()[s].effects[static_cast<std::size_t>(on[k].effect)], o)) continue;
-      out.push_back(Choice{Choice::Kind::reuse, on[k].step, on[k].effect, {}, 0, nullptr, 0, {}, {}});
+  plan_.visit_writers(l.fluent, [&](const PartialPlan::EffectAt& w) {
+    const auto s = static_cast<std::size_t>(w.step);
+    if (step_gives(s, plan_.steps()[s].effects[static_cast<std::size_t>(w.effect)], o)) {
+      out.push_back(Choice{Choice::Kind::reuse, w.step, w.effect, {}, 0, nullptr, 0, {}, {}});
     }
-    end = begin;
-  }
+    return true;
+  });
   if (o.after.empty()) {
     if (const Library::Facts* facts = lib_.facts(l.fluent.attr)) {
       for (const auto& [f, v] : *facts) {

@@ -28,6 +28,8 @@ void PartialPlan::start(const World& w) {
   bindings_.reset(w.vars);
   steps_.push_back(boundary("init"));
   steps_.push_back(boundary("goal"));
+  order_changed_.assign(2, ++clock_);
+  undone_at_ = clock_;
   net_.add_node("init");
   net_.add_node("goal");
   net_.set(init_step, goal_step, ends_before_start);
@@ -96,6 +98,7 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     }
     if (n.parent < 0) s.reason = reason;
     steps_.push_back(std::move(s));
+    order_changed_.push_back(++clock_);
     net_.add_node(steps_.back().name);
   }
   // The expansion's own network is closed, and the new steps are related to the old ones only
@@ -121,7 +124,10 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
   }
   // New steps may threaten the links on an attribute they write (a step writing none of a
   // link's attribute can never defeat it), and clash with the steps before them that write
-  // one of the same attributes; both in the order of links and of steps.
+  // one of the same attributes; both in the order of links and of steps. Those that orders,
+  // objects or values already rule out are not listed: they never can be flaws (the plan only
+  // narrows until it goes back to before these steps), and a hierarchy of thousands of steps
+  // on one part would list millions of pairs, each to be found moot once.
   std::vector<int> found;
   for (std::size_t s = static_cast<std::size_t>(first); s < steps_.size(); ++s) {
     const PlanStep& step = steps_[s];
@@ -132,21 +138,28 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     }
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
-    for (int k : found) {
-      threats_.push_back({k, static_cast<int>(s), false});
-      pending_threats_.push(true);
-    }
+    for (int k : found) add_threat(k, static_cast<int>(s));
     found.clear();
     for (const Effect& x : step.effects) {
-      for (const EffectAt& w : effects_on(x.fluent.attr)) {
-        if (w.step < static_cast<int>(s)) found.push_back(w.step);
-      }
+      visit_writers(x.fluent, [&](const EffectAt& w) {
+        found.push_back(w.step);
+        return true;
+      });
     }
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
-    for (int t : found) clashes_.push_back({t, static_cast<int>(s), false});
+    for (int t : found) {
+      const Clash c{t, static_cast<int>(s), false};
+      if (clash_effects(c).first >= 0) clashes_.push_back(c);
+    }
     for (std::size_t k = 0; k < step.effects.size(); ++k) {
-      effects_by_attr_[step.effects[k].fluent.attr].push_back({static_cast<int>(s), static_cast<int>(k)});
+      Writers& w = writers_[step.effects[k].fluent.attr];
+      const EffectAt at{static_cast<int>(s), static_cast<int>(k)};
+      const std::int64_t object = object_of(step.effects[k].fluent);
+      w.added_at = ++clock_;
+      w.all.push_back(at);
+      w.object.push_back(object);
+      (object >= 0 ? w.on[static_cast<ConstId>(object)] : w.unplaced).push_back(at);
     }
   }
   return first;
@@ -156,15 +169,72 @@ int PartialPlan::add_link(int producer, int effect, int consumer, const Literal&
   links_.push_back(CausalLink{producer, effect, consumer, l, true, rescue});
   const int k = static_cast<int>(links_.size() - 1);
   links_by_attr_[l.fluent.attr].push_back(k);
-  int last = -1;
-  for (const EffectAt& w : effects_on(l.fluent.attr)) {
-    if (w.step != last) {
-      threats_.push_back({k, w.step, false});
-      pending_threats_.push(true);
-    }
-    last = w.step;
-  }
+  std::vector<int> steps;
+  visit_writers(l.fluent, [&](const EffectAt& w) {
+    if (steps.empty() || steps.back() != w.step) steps.push_back(w.step);
+    return true;
+  });
+  for (auto s = steps.rbegin(); s != steps.rend(); ++s) add_threat(k, *s);
   return k;
+}
+
+void PartialPlan::add_threat(int link, int step) {
+  const Threat th{link, step, false};
+  if (threat_effect(th) < 0) return;
+  threats_.push_back(th);
+  pending_threats_.push(true);
+}
+
+std::int64_t PartialPlan::object_of(const Fluent& f) const {
+  if (f.args.empty()) return -1;
+  const Term t = bindings_.resolve(f.args[0]);
+  return t.is_var() ? -1 : std::int64_t{t.id};
+}
+
+namespace {
+
+// Every base in `have` lies in `allowed`.
+bool within(temporal::Relation have, temporal::Relation allowed) { return (have & ~allowed).is_empty(); }
+
+}  // namespace
+
+// A primitive's conditions must hold while it runs, so a threat is harmless only once the
+// consumer has ended (it may end with it: effects at the same instant come after); a task's
+// hold as it starts, and its own subtasks change them.
+temporal::Relation PartialPlan::protected_until(int consumer) const {
+  return step(consumer).primitive ? relations::ends_no_earlier : relations::ends_after_start;
+}
+
+int PartialPlan::threat_effect(const Threat& th) const {
+  const CausalLink& k = link(th.link);
+  if (!k.active || th.step == k.producer || th.step == k.consumer) return -1;
+  const PlanStep& t = step(th.step);
+  for (std::size_t e = 0; e < t.effects.size(); ++e) {
+    const Effect& x = t.effects[e];
+    if (!bindings_.possibly_same(x.fluent, k.condition.fluent)) continue;
+    if (bindings_.necessarily_satisfies(x.value, k.condition.op, k.condition.value)) continue;
+    const bool before = k.producer != init_step && within(rel(th.step, k.producer), relations::ends_before_end);
+    const bool after = within(rel(th.step, k.consumer), protected_until(k.consumer));
+    if (before || after) continue;
+    return static_cast<int>(e);
+  }
+  return -1;
+}
+
+std::pair<int, int> PartialPlan::clash_effects(const Clash& c) const {
+  if ((rel(c.a, c.b) & relations::ends_together).is_empty()) return {-1, -1};
+  const PlanStep& a = step(c.a);
+  const PlanStep& b = step(c.b);
+  for (std::size_t i = 0; i < a.effects.size(); ++i) {
+    for (std::size_t j = 0; j < b.effects.size(); ++j) {
+      const Effect& x = a.effects[i];
+      const Effect& y = b.effects[j];
+      if (bindings_.possibly_same(x.fluent, y.fluent) && !(bindings_.resolve(x.value) == bindings_.resolve(y.value))) {
+        return {static_cast<int>(i), static_cast<int>(j)};
+      }
+    }
+  }
+  return {-1, -1};
 }
 
 void PartialPlan::add_open(int step, const Literal& l, bool precondition, std::vector<int> after) {
@@ -182,12 +252,6 @@ void PartialPlan::add_quantified(int step, const Quantified& q) {
     open_.push_back(std::move(o));
     pending_open_.push(true);
   }
-}
-
-const std::vector<PartialPlan::EffectAt>& PartialPlan::effects_on(Symbol attr) const {
-  static const std::vector<EffectAt> none;
-  auto it = effects_by_attr_.find(attr);
-  return it == effects_by_attr_.end() ? none : it->second;
 }
 
 const std::vector<std::size_t>& PartialPlan::open_on(Symbol attr) const {
@@ -225,11 +289,28 @@ void PartialPlan::constrain(int a, int b, temporal::Relation r, std::vector<temp
   trail_.record(i, j, net_.get(i, j));
   net_.set(i, j, now);
   changed.emplace_back(i, j);
+  order_changed(i, j);
 }
 
 bool PartialPlan::propagate(const std::vector<temporal::Edge>& changed) {
   if (changed.empty()) return true;
-  return pc_.propagate(net_, changed, &trail_).consistent;
+  const std::size_t from = trail_.mark();
+  const bool ok = pc_.propagate(net_, changed, &trail_).consistent;
+  for (const temporal::Trail::Entry& e : trail_.entries().subspan(from)) order_changed(e.i, e.j);
+  return ok;
+}
+
+void PartialPlan::order_changed(temporal::NodeId i, temporal::NodeId j) {
+  order_changed_[i] = order_changed_[j] = ++clock_;
+}
+
+bool PartialPlan::changed_since(std::uint64_t t, const Open& o) const {
+  if (undone_at_ > t || order_changed_[static_cast<std::size_t>(o.step)] > t) return true;
+  if (std::any_of(o.after.begin(), o.after.end(), [&](int a) { return order_changed_[static_cast<std::size_t>(a)] > t; })) {
+    return true;
+  }
+  const auto w = writers_.find(o.lit.fluent.attr);
+  return w != writers_.end() && w->second.added_at > t;
 }
 
 PartialPlan::Mark PartialPlan::mark() const {
@@ -239,6 +320,12 @@ PartialPlan::Mark PartialPlan::mark() const {
 }
 
 void PartialPlan::rollback(const Mark& m) {
+  const Mark now = mark();
+  if (now.journal > m.journal || now.steps > m.steps || now.links > m.links || now.open > m.open ||
+      now.threats > m.threats || now.clashes > m.clashes || now.nodes > m.nodes || now.trail > m.trail ||
+      now.bindings.journal > m.bindings.journal || now.bindings.neq > m.bindings.neq || now.bindings.vars > m.bindings.vars) {
+    undone_at_ = ++clock_;
+  }
   while (journal_.size() > m.journal) {
     const Entry& e = journal_.back();
     switch (e.kind) {
@@ -256,10 +343,18 @@ void PartialPlan::rollback(const Mark& m) {
     journal_.pop_back();
   }
   bindings_.rollback(m.bindings);
+  const bool drops_steps = m.steps < steps_.size();
   steps_.resize(m.steps);
+  order_changed_.resize(m.steps);
   links_.resize(m.links);
-  for (auto& [attr, list] : effects_by_attr_) {
-    while (!list.empty() && list.back().step >= static_cast<int>(m.steps)) list.pop_back();
+  for (auto& [attr, w] : writers_) {
+    if (!drops_steps) break;
+    while (!w.all.empty() && w.all.back().step >= static_cast<int>(m.steps)) {
+      const std::int64_t object = w.object.back();
+      (object >= 0 ? w.on[static_cast<ConstId>(object)] : w.unplaced).pop_back();
+      w.all.pop_back();
+      w.object.pop_back();
+    }
   }
   for (auto& [attr, list] : links_by_attr_) {
     while (!list.empty() && list.back() >= static_cast<int>(m.links)) list.pop_back();

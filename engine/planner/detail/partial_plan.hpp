@@ -4,6 +4,7 @@
 // back to a mark.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <map>
@@ -148,18 +149,42 @@ class PartialPlan {
   [[nodiscard]] const std::vector<Open>& open() const { return open_; }
   /// The open conditions (done or not) on an attribute, as indices into open().
   [[nodiscard]] const std::vector<std::size_t>& open_on(Symbol attr) const;
-  /// An effect of a step: effects(attr) lists, oldest step first and in each step in order,
-  /// the effects that write an attribute.
+  /// An effect of a step: its index among the step's effects.
   struct EffectAt {
     int step = 0;
     int effect = 0;
   };
-  [[nodiscard]] const std::vector<EffectAt>& effects_on(Symbol attr) const;
+  /// Calls `visit(EffectAt)` for each effect that may write fluent `f` as the bindings stand:
+  /// newest step first, a step's effects in their order; stops once `visit` returns false.
+  /// Left out are the effects whose object (first argument) was already another object when
+  /// their step was added: the bindings only narrow, so they can never write `f`. (A plan of a
+  /// thousand parts has thousands of steps writing `held`; a condition on one part looks at the
+  /// few on it and those not placed yet.)
+  template <class Visit>
+  void visit_writers(const Fluent& f, Visit&& visit) const;
   [[nodiscard]] const std::vector<Threat>& threats() const { return threats_; }
   /// The threats and open conditions not done, to walk them without the done ones.
   [[nodiscard]] const Pending& pending_threats() const { return pending_threats_; }
   [[nodiscard]] const Pending& pending_open() const { return pending_open_; }
   [[nodiscard]] const std::vector<Clash>& clashes() const { return clashes_; }
+
+  /// The effect of the threat's step that may defeat its link, or -1. Once -1 it stays -1
+  /// until the plan goes back to before the threat was found.
+  [[nodiscard]] int threat_effect(const Threat& th) const;
+  /// The effects of the clash's steps that may give one fluent different values at one
+  /// instant, or (-1, -1); like a threat's, no longer possible once so.
+  [[nodiscard]] std::pair<int, int> clash_effects(const Clash& c) const;
+  /// How long a consumer needs its conditions kept: a primitive's hold while it runs, a
+  /// task's as it starts.
+  [[nodiscard]] temporal::Relation protected_until(int consumer) const;
+
+  /// A clock of the plan's changes, for what is computed from them and kept while they stay
+  /// the same: `changed_since(t, o)` is true if, after time `t`, the plan went back to a mark
+  /// that undid something, or a step was added with an effect on `o`'s attribute, or a label
+  /// of `o`'s step or of a step `o` must follow (`after`) narrowed. The bindings keep their
+  /// own count (Bindings::changes).
+  [[nodiscard]] std::uint64_t clock() const { return clock_; }
+  [[nodiscard]] bool changed_since(std::uint64_t t, const Open& o) const;
 
   [[nodiscard]] Mark mark() const;
   void rollback(const Mark& m);
@@ -183,7 +208,22 @@ class PartialPlan {
   std::vector<CausalLink> links_;
   std::vector<Open> open_;
   std::map<Symbol, std::vector<std::size_t>> open_by_attr_;  ///< indices into open_, by attribute
-  std::unordered_map<Symbol, std::vector<EffectAt>> effects_by_attr_;  ///< the steps' effects, by attribute
+  /// The steps' effects on one attribute: all of them, and split by the object their first
+  /// argument stood for when their step was added (`unplaced`: none then).
+  struct Writers {
+    std::vector<EffectAt> all;
+    std::vector<std::int64_t> object;  ///< per entry of `all`: the object, or -1
+    std::unordered_map<ConstId, std::vector<EffectAt>> on;
+    std::vector<EffectAt> unplaced;
+    std::uint64_t added_at = 0;  ///< the clock when the last was added
+  };
+  [[nodiscard]] std::int64_t object_of(const Fluent& f) const;
+  void add_threat(int link, int step);
+  std::unordered_map<Symbol, Writers> writers_;  ///< the steps' effects, by attribute
+  void order_changed(temporal::NodeId i, temporal::NodeId j);
+  std::uint64_t clock_ = 0;
+  std::uint64_t undone_at_ = 0;               ///< the clock when a rollback last undid something
+  std::vector<std::uint64_t> order_changed_;  ///< per step: the clock when a label of its narrowed
   std::unordered_map<Symbol, std::vector<int>> links_by_attr_;        ///< links, by their condition's attribute
   std::vector<Threat> threats_;
   Pending pending_open_, pending_threats_;  ///< in step with open_ and threats_
@@ -196,5 +236,36 @@ class PartialPlan {
   const temporal::Stop* stop_ = nullptr;
   std::vector<Entry> journal_;
 };
+
+template <class Visit>
+void PartialPlan::visit_writers(const Fluent& f, Visit&& visit) const {
+  const auto it = writers_.find(f.attr);
+  if (it == writers_.end()) return;
+  const Writers& w = it->second;
+  static const std::vector<EffectAt> none;
+  const std::int64_t object = object_of(f);
+  const std::vector<EffectAt>* lists[2] = {&w.all, &none};
+  if (object >= 0) {
+    const auto on = w.on.find(static_cast<ConstId>(object));
+    lists[0] = on == w.on.end() ? &none : &on->second;
+    lists[1] = &w.unplaced;
+  }
+  // Both lists are in the order the effects were added (step, then effect): merged newest
+  // step first, and within a step forward.
+  const std::vector<EffectAt>& x = *lists[0];
+  const std::vector<EffectAt>& y = *lists[1];
+  std::size_t i = x.size(), j = y.size();
+  while (i > 0 || j > 0) {
+    const int step = std::max(i > 0 ? x[i - 1].step : -1, j > 0 ? y[j - 1].step : -1);
+    std::size_t i0 = i, j0 = j;
+    while (i0 > 0 && x[i0 - 1].step == step) --i0;
+    while (j0 > 0 && y[j0 - 1].step == step) --j0;
+    for (std::size_t a = i0, b = j0; a < i || b < j;) {
+      const bool from_x = b == j || (a < i && x[a].effect < y[b].effect);
+      if (!visit(from_x ? x[a++] : y[b++])) return;
+    }
+    i = i0, j = j0;
+  }
+}
 
 }  // namespace aip::planner::detail

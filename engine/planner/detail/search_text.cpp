@@ -15,7 +15,7 @@ std::string Search::describe(const Open& o, const Plan& p) const {
 }
 
 std::string Search::clash_text(const Clash& c, const Plan& p) const {
-  const auto [i, j] = flaws_.clash_effects(c);
+  const auto [i, j] = plan_.clash_effects(c);
   const PlanStep& a = plan_.step(c.a);
   const PlanStep& b = plan_.step(c.b);
   if (i < 0) return fmt::format("{} and {} writing at one instant", a.name, b.name);
@@ -60,7 +60,7 @@ std::pair<diag::SourceRange, int> Search::position(const Flaw& f) const {
     }
     case Flaw::Kind::clash: {
       const Clash& c = plan_.clashes()[f.index];
-      const int e = flaws_.clash_effects(c).first;
+      const int e = plan_.clash_effects(c).first;
       const model::Condition* origin = e < 0 ? nullptr : plan_.step(c.a).effects[static_cast<std::size_t>(e)].origin;
       return {origin ? origin->where : diag::SourceRange{}, of(c.a)};
     }

@@ -1,7 +1,7 @@
 // Threats (a step that could defeat a causal link) and clashes (two steps that could write
-// different values to one fluent at one instant): detecting them, the ways of resolving them
-// (promotion, demotion, separation, codesignation, a white knight; ordering the ends), and
-// applying one.
+// different values to one fluent at one instant): the ways of resolving them (promotion,
+// demotion, separation, codesignation, a white knight; ordering the ends), and applying one.
+// Finding them is the partial plan's (partial_plan.cpp), which lists only the possible ones.
 #include <algorithm>
 
 #include "aip/planner/detail/flaws.hpp"
@@ -9,48 +9,13 @@
 
 namespace aip::planner::detail {
 
-using temporal::Relation;
-using relations::ends_after_start;
 using relations::ends_before_end;
-using relations::ends_no_earlier;
-using relations::ends_together;
-
-namespace {
-
-// Every base in `have` lies in `allowed`.
-bool within(Relation have, Relation allowed) { return (have & ~allowed).is_empty(); }
-
-}  // namespace
-
-// A primitive's conditions must hold while it runs, so a threat is harmless only once the
-// consumer has ended (it may end with it: effects at the same instant come after); a task's
-// hold as it starts, and its own subtasks change them.
-Relation Flaws::protected_until(int consumer) const {
-  return plan_.step(consumer).primitive ? ends_no_earlier : ends_after_start;
-}
-
-int Flaws::threat_effect(const Threat& th) const {
-  const Bindings& b = plan_.bindings();
-  const CausalLink& k = plan_.link(th.link);
-  if (!k.active || th.step == k.producer || th.step == k.consumer) return -1;
-  const PlanStep& t = plan_.step(th.step);
-  for (std::size_t e = 0; e < t.effects.size(); ++e) {
-    const Effect& x = t.effects[e];
-    if (!b.possibly_same(x.fluent, k.condition.fluent)) continue;
-    if (b.necessarily_satisfies(x.value, k.condition.op, k.condition.value)) continue;
-    const bool before = k.producer != init_step && within(plan_.rel(th.step, k.producer), ends_before_end);
-    const bool after = within(plan_.rel(th.step, k.consumer), protected_until(k.consumer));
-    if (before || after) continue;
-    return static_cast<int>(e);
-  }
-  return -1;
-}
 
 std::vector<Choice> Flaws::alternatives_threat(const Threat& th) {
   const Bindings& b = plan_.bindings();
   std::vector<Choice> out;
   const CausalLink& k = plan_.link(th.link);
-  const Effect& x = plan_.step(th.step).effects[static_cast<std::size_t>(threat_effect(th))];
+  const Effect& x = plan_.step(th.step).effects[static_cast<std::size_t>(plan_.threat_effect(th))];
   // Promotion first: it keeps the threat after the consumer and the most parallelism.
   out.push_back(Choice{Choice::Kind::promote, 0, -1, {}, 0, nullptr, 0, {}, {}});
   if (k.producer != init_step) out.push_back(Choice{Choice::Kind::demote, 0, -1, {}, 0, nullptr, 0, {}, {}});
@@ -76,7 +41,7 @@ bool Flaws::apply_threat(std::size_t i, const Choice& c) {
   std::vector<temporal::Edge> changed;
   Resolution r{Resolution::Kind::promotion, th.step, th.link};
   switch (c.kind) {
-    case Choice::Kind::promote: plan_.constrain(th.step, k.consumer, protected_until(k.consumer), changed); break;
+    case Choice::Kind::promote: plan_.constrain(th.step, k.consumer, plan_.protected_until(k.consumer), changed); break;
     case Choice::Kind::demote:
       r.kind = Resolution::Kind::demotion;
       plan_.constrain(th.step, k.producer, ends_before_end, changed);
@@ -115,29 +80,12 @@ bool Flaws::is_precondition(const CausalLink& k) const {
 }
 
 // Effects hold from a step's end, so only steps that may end together clash.
-std::pair<int, int> Flaws::clash_effects(const Clash& c) const {
-  if ((plan_.rel(c.a, c.b) & ends_together).is_empty()) return {-1, -1};
-  const Bindings& bs = plan_.bindings();
-  const PlanStep& a = plan_.step(c.a);
-  const PlanStep& b = plan_.step(c.b);
-  for (std::size_t i = 0; i < a.effects.size(); ++i) {
-    for (std::size_t j = 0; j < b.effects.size(); ++j) {
-      const Effect& x = a.effects[i];
-      const Effect& y = b.effects[j];
-      if (bs.possibly_same(x.fluent, y.fluent) && !(bs.resolve(x.value) == bs.resolve(y.value))) {
-        return {static_cast<int>(i), static_cast<int>(j)};
-      }
-    }
-  }
-  return {-1, -1};
-}
-
 // Either ends first (the older step first: it was planned as the earlier), or the fluents
 // are kept apart, or the values made one.
 std::vector<Choice> Flaws::alternatives_clash(const Clash& c) const {
   const Bindings& b = plan_.bindings();
   std::vector<Choice> out;
-  const auto [i, j] = clash_effects(c);
+  const auto [i, j] = plan_.clash_effects(c);
   const Effect& x = plan_.step(c.a).effects[static_cast<std::size_t>(i)];
   const Effect& y = plan_.step(c.b).effects[static_cast<std::size_t>(j)];
   Choice first{Choice::Kind::ends_first, 0, -1, {}, 0, nullptr, 0, {}, {}, c.a, c.b};
@@ -157,7 +105,7 @@ std::vector<Choice> Flaws::alternatives_clash(const Clash& c) const {
 
 bool Flaws::apply_clash(std::size_t i, const Choice& ch) {
   const Clash c = plan_.clashes()[i];
-  const auto [ei, ej] = clash_effects(c);
+  const auto [ei, ej] = plan_.clash_effects(c);
   plan_.set_clash_done(i);
   Bindings& b = plan_.bindings();
   Interference r{Interference::Kind::ordered, c.a, c.b, ei, ej};
