@@ -130,12 +130,24 @@ const std::vector<PointMasks>& point_masks() {
 }
 
 // A scenario of a network whose labels are all convex, found without search: every label is
-// then what its endpoints' point constraints (<, ≤, =) say, so ordering the endpoints by those
-// constraints (equal points merged, then a topological order of the rest) and reading each
-// pair's base relation off that order satisfies every label. nullopt if some label is not
-// convex or the constraints have a cycle (the search then decides). On the plans of a rack of
-// boards this replaces a search that propagates over the whole network once per pair it fixes.
-std::optional<temporal::Network> convex_scenario(const temporal::Network& net) {
+// then what its endpoints' point constraints (<, ≤, =) say, and such constraints are
+// satisfiable exactly when no cycle of them holds a `<` (van Beek, "Reasoning about
+// qualitative temporal information", AIJ 1992). So the endpoints are merged where a label says
+// `=`, the graph of the `<` and `≤` constraints among the rest is split into its strongly
+// connected components (each of which must be one instant), and ordering the components
+// topologically and reading each pair's base relation off that order satisfies every label.
+// `found` false with `convex` true: the constraints are unsatisfiable, the network
+// inconsistent. `convex` false if some label is not convex (the search then decides). On the
+// plans of a rack of boards this replaces a search that propagates over the whole network once
+// per pair it fixes; a pair the check fixes in a closed network (`=` of a task and its first
+// subtask) can make a cycle of `≤` whose points are then one.
+struct ConvexScenario {
+  bool convex = false, found = false;
+  temporal::Network scenario;
+};
+
+ConvexScenario convex_scenario(const temporal::Network& net) {
+  ConvexScenario out;
   const std::size_t n = net.size();
   const std::vector<PointMasks>& masks = point_masks();
   std::vector<std::uint32_t> parent(2 * n);
@@ -147,59 +159,90 @@ std::optional<temporal::Network> convex_scenario(const temporal::Network& net) {
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
       const PointMasks& m = masks[net.get(i, j).bits()];
-      if (!m.convex) return std::nullopt;
+      if (!m.convex) return out;
       for (std::size_t k = 0; k < 4; ++k) {
         if (m.mask[k] == 2) parent[find(2 * i + static_cast<std::uint32_t>(k / 2))] = find(2 * j + static_cast<std::uint32_t>(k % 2));
       }
     }
   }
-  std::vector<std::vector<std::uint32_t>> after(2 * n);  // p → the points no earlier than p
-  std::vector<std::uint32_t> before(2 * n, 0);           // how many points p must follow
-  auto edge = [&](std::uint32_t a, std::uint32_t b) {
+  out.convex = true;
+  // p → the points no earlier than p, each as 2·q + 1 if strictly later, 2·q if maybe equal.
+  std::vector<std::vector<std::uint32_t>> after(2 * n);
+  bool strict_loop = false;  // a point before itself: some `<` joins two points said equal
+  auto edge = [&](std::uint32_t a, std::uint32_t b, bool strict) {
     a = find(a), b = find(b);
-    if (a == b) return false;
-    after[a].push_back(b);
-    ++before[b];
-    return true;
+    if (a == b) {
+      strict_loop = strict_loop || strict;
+      return;
+    }
+    after[a].push_back(2 * b + (strict ? 1 : 0));
   };
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (!edge(2 * i, 2 * i + 1)) return std::nullopt;
+    edge(2 * i, 2 * i + 1, true);
     for (std::uint32_t j = i + 1; j < n; ++j) {
       const PointMasks& m = masks[net.get(i, j).bits()];
       for (std::uint32_t k = 0; k < 4; ++k) {
         const std::uint32_t x = 2 * i + k / 2, y = 2 * j + k % 2;
         const std::uint8_t mk = m.mask[k];
-        if (mk == 1 || mk == 3) {
-          if (!edge(x, y) && mk == 1) return std::nullopt;
-        } else if (mk == 4 || mk == 6) {
-          if (!edge(y, x) && mk == 4) return std::nullopt;
-        }
+        if (mk == 1 || mk == 3) edge(x, y, mk == 1);
+        else if (mk == 4 || mk == 6) edge(y, x, mk == 4);
       }
     }
   }
-  std::vector<std::uint32_t> rank(2 * n, 0), ready;
-  std::size_t classes = 0, placed = 0;
-  for (std::uint32_t p = 0; p < 2 * n; ++p) {
-    if (find(p) != p) continue;
-    ++classes;
-    if (before[p] == 0) ready.push_back(p);
-  }
-  for (std::size_t head = 0; head < ready.size(); ++head) {
-    const std::uint32_t p = ready[head];
-    rank[p] = static_cast<std::uint32_t>(placed++);
-    for (std::uint32_t q : after[p]) {
-      if (--before[q] == 0) ready.push_back(q);
+  if (strict_loop) return out;
+  // Tarjan's strongly connected components, without recursion (thousands of points): they come
+  // out sinks first, so numbering them down from the count orders them topologically.
+  const auto points = static_cast<std::uint32_t>(2 * n);
+  constexpr std::uint32_t unseen = ~std::uint32_t{0};
+  std::vector<std::uint32_t> index(points, unseen), low(points, 0), component(points, unseen), stack;
+  std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // (point, next edge to follow)
+  std::uint32_t counter = 0, components = 0;
+  for (std::uint32_t root = 0; root < points; ++root) {
+    if (find(root) != root || index[root] != unseen) continue;
+    calls.emplace_back(root, 0);
+    index[root] = low[root] = counter++;
+    stack.push_back(root);
+    while (!calls.empty()) {
+      auto& [p, next] = calls.back();
+      if (next < after[p].size()) {
+        const std::uint32_t q = after[p][next++] / 2;
+        if (index[q] == unseen) {
+          index[q] = low[q] = counter++;
+          stack.push_back(q);
+          calls.emplace_back(q, 0);
+        } else if (component[q] == unseen) {
+          low[p] = std::min(low[p], index[q]);
+        }
+        continue;
+      }
+      const std::uint32_t done = p;
+      calls.pop_back();
+      if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
+      if (low[done] != index[done]) continue;
+      std::uint32_t q = 0;
+      do {
+        q = stack.back();
+        stack.pop_back();
+        component[q] = components;
+      } while (q != done);
+      ++components;
     }
   }
-  if (placed != classes) return std::nullopt;  // a cycle of ≤: left to the search
-  temporal::Network scenario = net;
-  const auto r = [&](std::uint32_t p) { return static_cast<int>(rank[find(p)]); };
+  for (std::uint32_t p = 0; p < points; ++p) {
+    if (find(p) != p) continue;
+    for (std::uint32_t e : after[p]) {
+      if ((e & 1) != 0 && component[e / 2] == component[p]) return out;  // a `<` within one instant
+    }
+  }
+  out.found = true;
+  out.scenario = net;
+  const auto r = [&](std::uint32_t p) { return static_cast<int>(components - 1 - component[find(p)]); };
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
-      scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));
+      out.scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));
     }
   }
-  return scenario;
+  return out;
 }
 
 // The ranks of the endpoints (endpoint_ranks) if `scenario` fixes every pair to one base
@@ -449,10 +492,10 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
         start.constrain(fix->first.first, fix->first.second, fix->second);
         changed.push_back(fix->first);
       }
-      if (std::optional<temporal::Network> quick = convex_scenario(start)) {
+      if (ConvexScenario quick = convex_scenario(start); quick.convex) {
         temporal::SearchResult r;
-        r.verdict = temporal::Verdict::consistent;
-        r.network = std::move(*quick);
+        r.verdict = quick.found ? temporal::Verdict::consistent : temporal::Verdict::inconsistent;
+        r.network = std::move(quick.scenario);
         return r;
       }
       // The search's own time limit counts from its start: it is given what is left of the

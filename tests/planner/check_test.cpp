@@ -5,9 +5,12 @@
 #include <array>
 #include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "aip/planner/check.hpp"
 #include "aip/temporal/composition.hpp"
+#include "aip/temporal/path_consistency.hpp"
 
 namespace aip::planner {
 namespace {
@@ -190,6 +193,52 @@ TEST(CheckPlan, AgreesWithDirectSimulationOnSequentialPlans) {
 // network is inconsistent, no plan) and executes the steps instant by instant: the effects of
 // the steps ending there (two different values for one attribute are a conflict), then the
 // conditions of those starting there, then the goal at the end.
+// True if some placement of the endpoints of the network's intervals on 2n instants realises
+// every label (brute force: every assignment of instants to endpoints).
+bool placeable(const temporal::Network& net) {
+  const auto n = static_cast<int>(net.size());
+  const int points = 2 * n;
+  std::vector<int> at(static_cast<std::size_t>(points));
+  long all = 1;
+  for (int k = 0; k < points; ++k) all *= points;
+  for (long code = 0; code < all; ++code) {
+    long c = code;
+    for (int k = 0; k < points; ++k, c /= points) at[static_cast<std::size_t>(k)] = static_cast<int>(c % points);
+    bool ok = true;
+    for (int a = 0; a < n && ok; ++a) {
+      ok = at[static_cast<std::size_t>(2 * a)] < at[static_cast<std::size_t>(2 * a + 1)];
+      for (int b = a + 1; b < n && ok; ++b) {
+        const Base base = temporal::relate(at[static_cast<std::size_t>(2 * a)], at[static_cast<std::size_t>(2 * a + 1)],
+                                           at[static_cast<std::size_t>(2 * b)], at[static_cast<std::size_t>(2 * b + 1)]);
+        ok = net.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).contains(base);
+      }
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
+// A convex relation at random: the bases whose endpoints meet one point constraint (<, ≤, =,
+// ≥, > or none) per pair of endpoints, drawn at random; never empty.
+Relation random_convex(std::mt19937_64& rng) {
+  while (true) {
+    std::array<unsigned, 4> want{};  // bit 0: <, bit 1: =, bit 2: >
+    for (unsigned& w : want) w = std::array<unsigned, 6>{1, 3, 2, 6, 4, 7}[rng() % 6];
+    Relation r;
+    for (int x1 = 0; x1 < 4; ++x1)
+      for (int x2 = x1 + 1; x2 < 4; ++x2)
+        for (int y1 = 0; y1 < 4; ++y1)
+          for (int y2 = y1 + 1; y2 < 4; ++y2) {
+            auto order = [](int p, int q) { return p < q ? 1U : p == q ? 2U : 4U; };
+            const std::array<unsigned, 4> have{order(x1, y1), order(x1, y2), order(x2, y1), order(x2, y2)};
+            bool in = true;
+            for (std::size_t k = 0; k < 4; ++k) in = in && (have[k] & want[k]) != 0;
+            if (in) r = r | Relation(temporal::relate(x1, x2, y1, y2));
+          }
+    if (!r.is_empty()) return r;
+  }
+}
+
 TEST(CheckPlan, AgreesWithBruteForcePlacementsOnAtomicNetworks) {
   Fixture f;
   std::mt19937_64 rng(23);
@@ -280,7 +329,7 @@ TEST(CheckPlan, FindsAScenarioExactlyWhenSomePlacementRealisesEveryLabel) {
   std::mt19937_64 rng(41);
   int consistent = 0, inconsistent = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    constexpr int n = 3, points = 2 * n;
+    constexpr int n = 3;
     GroundPlan p;
     for (int s = 0; s < n; ++s) p.steps.push_back({"s" + std::to_string(s), {}, {}});
     p.network = temporal::Network(n);
@@ -292,25 +341,39 @@ TEST(CheckPlan, FindsAScenarioExactlyWhenSomePlacementRealisesEveryLabel) {
         p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b), r);
       }
     }
-    bool realisable = false;
-    std::array<int, points> at{};
-    long all = 1;
-    for (int k = 0; k < points; ++k) all *= points;
-    for (long code = 0; code < all && !realisable; ++code) {
-      long c = code;
-      for (int k = 0; k < points; ++k, c /= points) at[static_cast<std::size_t>(k)] = static_cast<int>(c % points);
-      bool ok = true;
-      for (int a = 0; a < n && ok; ++a) {
-        ok = at[static_cast<std::size_t>(2 * a)] < at[static_cast<std::size_t>(2 * a + 1)];
-        for (int b = a + 1; b < n && ok; ++b) {
-          const Base base = temporal::relate(at[static_cast<std::size_t>(2 * a)], at[static_cast<std::size_t>(2 * a + 1)],
-                                             at[static_cast<std::size_t>(2 * b)], at[static_cast<std::size_t>(2 * b + 1)]);
-          ok = p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).contains(base);
-        }
-      }
-      realisable = ok;
-    }
+    const bool realisable = placeable(p.network);
     const CheckResult c = check_plan(f.d, State{}, p, {});
+    EXPECT_EQ(c.ok, realisable) << "trial " << trial << ": " << c.failure;
+    ++(realisable ? consistent : inconsistent);
+  }
+  EXPECT_GT(consistent, 40);
+  EXPECT_GT(inconsistent, 40);
+}
+
+// Convex labels only, as plans have, each network closed by path consistency as the planner's
+// is, and eight scenarios: the check orders the endpoints without search, also once it has
+// fixed a pair (which can make a cycle of `≤` whose points must be one instant, or a `<`
+// within one: no scenario with that base).
+TEST(CheckPlan, OrdersConvexNetworksExactlyWhenSomePlacementRealisesEveryLabel) {
+  Fixture f;
+  std::mt19937_64 rng(77);
+  CheckOptions eight;
+  eight.scenarios = 8;
+  int consistent = 0, inconsistent = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    constexpr int n = 3;
+    GroundPlan p;
+    for (int s = 0; s < n; ++s) p.steps.push_back({"s" + std::to_string(s), {}, {}});
+    p.network = temporal::Network(n);
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b), random_convex(rng));
+    const bool realisable = placeable(p.network);
+    if (trial % 2 == 0 && !temporal::enforce_path_consistency(p.network).consistent) {
+      EXPECT_FALSE(realisable) << "trial " << trial;
+      ++inconsistent;
+      continue;
+    }
+    const CheckResult c = check_plan(f.d, State{}, p, {}, eight);
     EXPECT_EQ(c.ok, realisable) << "trial " << trial << ": " << c.failure;
     ++(realisable ? consistent : inconsistent);
   }

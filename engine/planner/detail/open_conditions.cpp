@@ -1,6 +1,8 @@
 // Open conditions: how many ways there are to give one, what they are (reuse of a step's
 // effect, an initial fact, insertion of an operator, or a binding), and establishing it by one.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <span>
 
 #include "aip/planner/detail/flaws.hpp"
@@ -24,7 +26,17 @@ std::size_t Flaws::count_alternatives(std::size_t i, std::size_t cap) {
   if (i < counts_.size()) {
     const Count& c = counts_[i];
     // Exact below the cap it was counted with; at or above it, still so for a lower cap.
-    if (c.known && c.bindings == bindings && !plan_.changed_since(c.at, o) && (c.n < c.cap || cap <= c.cap)) return c.n;
+    if (c.known && c.bindings == bindings && !plan_.changed_since(c.at, o) && (c.n < c.cap || cap <= c.cap)) {
+#ifndef NDEBUG
+      // Builds with assertions count again and compare: every planner test checks the cache.
+      const std::size_t fresh = count_alternatives(o, cap);
+      if (fresh < cap ? c.n != fresh : c.n < cap) {
+        std::fprintf(stderr, "aip: internal error: open condition %zu kept %zu ways, has %zu (cap %zu)\n", i, c.n, fresh, cap);
+        std::abort();
+      }
+#endif
+      return c.n;
+    }
   } else {
     counts_.resize(plan_.open().size());
   }
