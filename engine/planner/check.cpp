@@ -166,77 +166,102 @@ ConvexScenario convex_scenario(const temporal::Network& net) {
     }
   }
   out.convex = true;
-  // p → the points no earlier than p, each as 2·q + 1 if strictly later, 2·q if maybe equal.
-  std::vector<std::vector<std::uint32_t>> after(2 * n);
-  bool strict_loop = false;  // a point before itself: some `<` joins two points said equal
-  auto edge = [&](std::uint32_t a, std::uint32_t b, bool strict) {
-    a = find(a), b = find(b);
-    if (a == b) {
-      strict_loop = strict_loop || strict;
-      return;
-    }
-    after[a].push_back(2 * b + (strict ? 1 : 0));
+  // The classes of equal points, each with its members listed.
+  const auto points = static_cast<std::uint32_t>(2 * n);
+  std::vector<std::uint32_t> cls(points), first(points + 1, 0), member(points);
+  for (std::uint32_t p = 0; p < points; ++p) ++first[(cls[p] = find(p)) + 1];
+  for (std::uint32_t c = 0; c < points; ++c) first[c + 1] += first[c];
+  {
+    std::vector<std::uint32_t> at(first.begin(), first.end() - 1);
+    for (std::uint32_t p = 0; p < points; ++p) member[at[cls[p]]++] = p;
+  }
+  // The constraints `p < q` and `p ≤ q` are read off the labels as they are followed, not
+  // stored: at thousands of steps they are tens of millions. A cursor walks, for each member p
+  // of a class, the labels of p's interval to every other (and last its own end).
+  struct Cursor {
+    std::uint32_t member = 0, column = 0, k = 0;
   };
-  for (std::uint32_t i = 0; i < n; ++i) {
-    edge(2 * i, 2 * i + 1, true);
-    for (std::uint32_t j = i + 1; j < n; ++j) {
-      const PointMasks& m = masks[net.get(i, j).bits()];
-      for (std::uint32_t k = 0; k < 4; ++k) {
-        const std::uint32_t x = 2 * i + k / 2, y = 2 * j + k % 2;
-        const std::uint8_t mk = m.mask[k];
-        if (mk == 1 || mk == 3) edge(x, y, mk == 1);
-        else if (mk == 4 || mk == 6) edge(y, x, mk == 4);
+  auto next_edge = [&](std::uint32_t c, Cursor& cur, std::uint32_t& to, bool& strict) {
+    for (; first[c] + cur.member < first[c + 1]; ++cur.member, cur.column = 0, cur.k = 0) {
+      const std::uint32_t p = member[first[c] + cur.member];
+      const std::uint32_t i = p / 2, e = p % 2;
+      for (; cur.column <= n; ++cur.column, cur.k = 0) {
+        if (cur.column == n) {
+          if (e == 0 && cur.k == 0) {
+            cur.k = 1;
+            to = cls[2 * i + 1], strict = true;
+            return true;
+          }
+          continue;
+        }
+        const std::uint32_t j = cur.column;
+        if (j == i) continue;
+        const PointMasks& m = masks[net.get(i, j).bits()];
+        while (cur.k < 2) {
+          const std::uint8_t mk = m.mask[2 * e + cur.k];
+          const std::uint32_t y = 2 * j + cur.k;
+          ++cur.k;
+          if (mk == 1 || mk == 3) {
+            to = cls[y], strict = mk == 1;
+            return true;
+          }
+        }
       }
     }
-  }
-  if (strict_loop) return out;
+    return false;
+  };
   // Tarjan's strongly connected components, without recursion (thousands of points): they come
-  // out sinks first, so numbering them down from the count orders them topologically.
-  const auto points = static_cast<std::uint32_t>(2 * n);
+  // out sinks first, so numbering them down from the count orders them topologically. A `<`
+  // within one component is found as it is followed: to a point still on the stack, or down
+  // to a point that, once done, is still there.
   constexpr std::uint32_t unseen = ~std::uint32_t{0};
   std::vector<std::uint32_t> index(points, unseen), low(points, 0), component(points, unseen), stack;
-  std::vector<std::pair<std::uint32_t, std::size_t>> calls;  // (point, next edge to follow)
+  struct Call {
+    std::uint32_t point;
+    Cursor cursor;
+    bool strict;  ///< the constraint it was reached by is `<`
+  };
+  std::vector<Call> calls;
   std::uint32_t counter = 0, components = 0;
   for (std::uint32_t root = 0; root < points; ++root) {
-    if (find(root) != root || index[root] != unseen) continue;
-    calls.emplace_back(root, 0);
+    if (cls[root] != root || index[root] != unseen) continue;
+    calls.push_back({root, {}, false});
     index[root] = low[root] = counter++;
     stack.push_back(root);
     while (!calls.empty()) {
-      auto& [p, next] = calls.back();
-      if (next < after[p].size()) {
-        const std::uint32_t q = after[p][next++] / 2;
+      const std::uint32_t c = calls.back().point;
+      std::uint32_t q = 0;
+      bool strict = false;
+      if (next_edge(c, calls.back().cursor, q, strict)) {
         if (index[q] == unseen) {
           index[q] = low[q] = counter++;
           stack.push_back(q);
-          calls.emplace_back(q, 0);
-        } else if (component[q] == unseen) {
-          low[p] = std::min(low[p], index[q]);
+          calls.push_back({q, {}, strict});
+        } else if (component[q] == unseen) {  // on the stack: one instant with c
+          if (strict) return out;
+          low[c] = std::min(low[c], index[q]);
         }
         continue;
       }
-      const std::uint32_t done = p;
+      const bool reached_strictly = calls.back().strict;
       calls.pop_back();
-      if (!calls.empty()) low[calls.back().first] = std::min(low[calls.back().first], low[done]);
-      if (low[done] != index[done]) continue;
-      std::uint32_t q = 0;
-      do {
-        q = stack.back();
-        stack.pop_back();
-        component[q] = components;
-      } while (q != done);
-      ++components;
-    }
-  }
-  for (std::uint32_t p = 0; p < points; ++p) {
-    if (find(p) != p) continue;
-    for (std::uint32_t e : after[p]) {
-      if ((e & 1) != 0 && component[e / 2] == component[p]) return out;  // a `<` within one instant
+      if (low[c] == index[c]) {
+        std::uint32_t top = 0;
+        do {
+          top = stack.back();
+          stack.pop_back();
+          component[top] = components;
+        } while (top != c);
+        ++components;
+      } else if (reached_strictly) {
+        return out;  // c stays on the stack, one instant with the point it was reached from
+      }
+      if (!calls.empty()) low[calls.back().point] = std::min(low[calls.back().point], low[c]);
     }
   }
   out.found = true;
   out.scenario = net;
-  const auto r = [&](std::uint32_t p) { return static_cast<int>(components - 1 - component[find(p)]); };
+  const auto r = [&](std::uint32_t p) { return static_cast<int>(components - 1 - component[cls[p]]); };
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
       out.scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));

@@ -32,6 +32,10 @@ struct PlannerLimits {
 struct PlannerOptions {
   PlannerLimits limits;
   PlanObserver* observer = nullptr;
+  /// How many of a choice point's alternatives it keeps listed (at least one): the rest are
+  /// listed again once it reaches them. The search is the same whatever the number; it bounds
+  /// the memory of a deep search whose conditions each have thousands of steps to reuse.
+  std::size_t choices_listed = 16;
 };
 
 /// A step of a plan: a primitive or a higher-level task instance. Steps 0 and 1 are the

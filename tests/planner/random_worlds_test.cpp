@@ -289,5 +289,37 @@ TEST(RandomWorlds, PreconditionsAndSideEffectsEveryPlanFoundChecks) { run_worlds
 // reaches a state where it holds, and the checker reads it on its own.
 TEST(RandomWorlds, QuantifiedGoalsPlannerAgreesWithForwardSearch) { run_worlds(true, 14, world_count(), true); }
 
+// A choice point keeps only some of its alternatives listed and lists the rest again when it
+// reaches them: with one kept, every alternative past the first is listed again from the
+// plan as it was, and the search must be the same one, refinement for refinement.
+TEST(RandomWorlds, ListingChoicesAgainGivesTheSameSearch) {
+  std::mt19937 rng(8);
+  int backtracked = 0;
+  for (int i = 0; i < world_count(); ++i) {
+    const Description d = generate(rng, i % 2 == 0, false);
+    const std::string text = to_aip(d);
+    SCOPED_TRACE("world " + std::to_string(i) + ":\n" + text);
+    auto l = testing::load_text(text);
+    ASSERT_FALSE(l->diags.has_errors());
+    Domain domain(l->model);
+    const World world = make_world(domain, *l->model.problem("reach"));
+    auto run = [&](std::size_t listed) {
+      PlannerOptions o;
+      o.limits.max_nodes = 20'000;
+      o.choices_listed = listed;
+      return make_plan(domain, world, o);
+    };
+    const PlanResult all = run(1'000'000), one = run(1);
+    EXPECT_EQ(one.status, all.status);
+    EXPECT_EQ(one.stats.nodes, all.stats.nodes);
+    EXPECT_EQ(one.stats.backtracks, all.stats.backtracks);
+    EXPECT_EQ(one.failure, all.failure);
+    ASSERT_EQ(one.plan.steps.size(), all.plan.steps.size());
+    for (std::size_t s = 0; s < all.plan.steps.size(); ++s) EXPECT_EQ(one.plan.steps[s].name, all.plan.steps[s].name);
+    backtracked += all.stats.backtracks > 0 ? 1 : 0;
+  }
+  EXPECT_GT(backtracked, world_count() / 20);  // the sample goes back over choices
+}
+
 }  // namespace
 }  // namespace aip::planner

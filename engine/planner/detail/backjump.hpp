@@ -42,12 +42,18 @@ struct Conflicts {
 };
 
 /// One choice point: the plan before it, the flaw, its alternatives and the next to try.
+/// `choices` holds a part of the alternatives only, from the `offset`-th of `total` on: a
+/// condition in a plan of thousands of steps has thousands of steps to reuse, and the frames
+/// of a deep search holding them all grew as the square of the plan. A `more` choice at its
+/// end stands for the rest, listed again when it is reached (with the plan back at `mark`,
+/// the list is the same).
 struct Frame {
   PartialPlan::Mark mark;
   Flaw flaw;
   std::vector<Choice> choices;
   std::size_t next = 0;
   Conflicts conflicts;  ///< of the choices tried so far that failed
+  std::size_t offset = 0, total = 0;
 };
 
 /// The frame of `stack` whose choice added entry `index` of the list that `field(mark)`

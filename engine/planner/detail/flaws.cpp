@@ -19,6 +19,7 @@ std::string_view to_string(Choice::Kind k) {
     case Choice::Kind::ends_first: return "end first";
     case Choice::Kind::disjunct: return "case";
     case Choice::Kind::insertions: return "insertions";
+    case Choice::Kind::more: return "more";
   }
   return "?";
 }

@@ -16,7 +16,8 @@ struct Choice {
   enum class Kind : std::uint8_t {
     reuse, initial, insert, demote, promote, separate, codesignate, white_knight, bind, ends_first,
     disjunct,   ///< a case of a quantified condition's member: `first` is its index
-    insertions  ///< stands for the insertions, listed when it is reached
+    insertions,  ///< stands for the insertions, listed when it is reached
+    more         ///< stands for the alternatives from the `first`-th on (Frame)
   };
   Kind kind = Kind::reuse;
   int producer = 0, effect = -1;  ///< reuse

@@ -3,9 +3,33 @@
 // left that grounds and passes the checker.
 #include "aip/planner/detail/search.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include <fmt/format.h>
 
 namespace aip::planner::detail {
+
+namespace {
+
+// Keeps in the frame the alternatives from the `from`-th of `all` on, at most `part_size` of
+// them and a `more` standing for the rest.
+void keep_part(Frame& fr, std::vector<Choice> all, std::size_t from, std::size_t part_size) {
+  fr.total = all.size();
+  fr.offset = from;
+  fr.next = 0;
+  const std::size_t end = std::min(all.size(), from + part_size);
+  fr.choices.assign(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(from)),
+                    std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(end)));
+  if (end < all.size()) {
+    Choice more;
+    more.kind = Choice::Kind::more;
+    more.first = static_cast<int>(end);
+    fr.choices.push_back(more);
+  }
+}
+
+}  // namespace
 
 PlanResult Search::run() {
   const auto start = std::chrono::steady_clock::now();
@@ -124,7 +148,8 @@ PlanResult::Status Search::search(PlanResult& out) {
     }
     if (!descend && !stack.empty()) stack.back().conflicts.add_all_below(stack.size() - 1);
     if (descend) {
-      Frame fr{plan_.mark(), f, flaws_.alternatives(f), 0, {}};
+      Frame fr{plan_.mark(), f, {}, 0, {}, 0, 0};
+      keep_part(fr, flaws_.alternatives(f), 0, choices_listed_);
       if (fr.choices.empty()) {
         if (observer_) report_dead_end(f, stack.size() + 1);
         // The nearest partial plan is the deepest dead end. It is copied only there: a copy at
@@ -166,7 +191,14 @@ PlanResult::Status Search::search(PlanResult& out) {
       }
       if (top.choices[top.next].kind == Choice::Kind::insertions) {
         top.choices.erase(top.choices.begin() + static_cast<std::ptrdiff_t>(top.next));
+        const std::size_t before = top.choices.size();
         flaws_.add_insertions(top.flaw.index, top.choices);
+        top.total = top.total - 1 + (top.choices.size() - before);
+        continue;
+      }
+      if (top.choices[top.next].kind == Choice::Kind::more) {
+        const auto from = static_cast<std::size_t>(top.choices[top.next].first);
+        keep_part(top, flaws_.alternatives(top.flaw), from, choices_listed_);
         continue;
       }
       const Choice& c = top.choices[top.next++];
@@ -175,7 +207,7 @@ PlanResult::Status Search::search(PlanResult& out) {
       Refinement r;
       if (observer_) {
         // Described as the plan stands before the choice is applied.
-        r = Refinement{stack.size(), top.next, top.choices.size(), kind_of(top.flaw),
+        r = Refinement{stack.size(), top.offset + top.next, top.total, kind_of(top.flaw),
                        flaw_text(top.flaw, plan_.snapshot()), choice_text(c), false};
       }
       applied = flaws_.apply(top.flaw, c);

@@ -4,6 +4,7 @@
 // failure's report, and grounds and checks a plan with no flaw left.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <utility>
@@ -16,7 +17,8 @@ namespace aip::planner::detail {
 class Search {
  public:
   Search(Domain& d, const World& w, const PlannerOptions& options)
-      : d_(d), w_(w), limits_(options.limits), observer_(options.observer), plan_(d),
+      : d_(d), w_(w), limits_(options.limits), observer_(options.observer),
+        choices_listed_(std::max<std::size_t>(1, options.choices_listed)), plan_(d),
         library_(d, w, ExpansionLimits{options.limits.max_steps, &stop_}), flaws_(plan_, library_, options.limits.max_steps) {
     plan_.set_stop(&stop_);
   }
@@ -50,6 +52,7 @@ class Search {
   const World& w_;
   PlannerLimits limits_;
   PlanObserver* observer_;
+  std::size_t choices_listed_;
   /// The time limit and the interrupt flag, read by the search at every node and by path
   /// consistency inside each propagation (over the plan's network and an expansion's).
   temporal::Stop stop_;
