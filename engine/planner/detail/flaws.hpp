@@ -3,6 +3,8 @@
 // repair next, the alternatives for repairing it, and applying one.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -102,6 +104,16 @@ class Flaws {
     bool known = false;
   };
   std::vector<Count> counts_;
+  /// What the library offers a literal: whether any action writes such a value, and how many
+  /// operators could be inserted to give it (`complete` unless counting stopped past one).
+  /// The library's answer depends only on which of the literal's terms are known and as what,
+  /// so it is kept by those: a plan of a hundred boards asks the same few thousand times.
+  struct Offer {
+    bool written = false, counted = false, complete = false;
+    std::size_t operators = 0;
+  };
+  Offer& offered(const Literal& l);
+  std::map<std::vector<std::int64_t>, Offer> offers_;
 };
 
 }  // namespace aip::planner::detail

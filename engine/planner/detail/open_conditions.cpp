@@ -70,22 +70,42 @@ std::size_t Flaws::count_alternatives(const Open& o, std::size_t cap) {
     }
   }
   if (n > 0) return n;
-  if (!lib_.may_be_written(l, plan_.bindings())) return 0;  // no action writes such a value: a dead end, taken at once
-  if (cap <= 1) return cap;                                 // an insertion at best: no better than what is found
+  Offer& offer = offered(l);
+  if (!offer.written) return 0;  // no action writes such a value: a dead end, taken at once
+  if (cap <= 1) return cap;      // an insertion at best: no better than what is found
   if (!o.precondition) {
-    const Operator* last = nullptr;
-    bool capped = false;
-    lib_.visit_givers(l, plan_.bindings(), [&](const Operator* op, int) {
-      if (op == last) return true;  // another main effect of the same operator
-      last = op;
-      if (++n > 1 && cap <= 1000) capped = true;
-      return !capped;
-    });
-    if (capped) return cap;
-    if (n == 1) return 1;  // forced: one operator only, as committed as a single reuse
-    if (n > 0) return 1000 + n;
+    // Past one operator only the count's being above one matters, unless no reuse was found.
+    const bool whole = cap > 1000;
+    if (!offer.counted || (whole && !offer.complete)) {
+      std::size_t ops = 0;
+      const Operator* last = nullptr;
+      lib_.visit_givers(l, plan_.bindings(), [&](const Operator* op, int) {
+        if (op == last) return true;  // another main effect of the same operator
+        last = op;
+        return ++ops <= 1 || whole;
+      });
+      offer = {true, true, whole || ops <= 1, ops};
+    }
+    if (offer.operators > 1 && !whole) return cap;
+    if (offer.operators == 1) return 1;  // forced: one operator only, as committed as a single reuse
+    if (offer.operators > 0) return 1000 + offer.operators;
   }
   return deferred;
+}
+
+// The library reads a literal's terms only as the constants they stand for, or as not yet
+// known: that is the key.
+Flaws::Offer& Flaws::offered(const Literal& l) {
+  const Bindings& b = plan_.bindings();
+  auto code = [&](Term t) {
+    t = b.resolve(t);
+    return t.is_var() ? std::int64_t{-1} : std::int64_t{t.id};
+  };
+  std::vector<std::int64_t> key{std::int64_t{l.fluent.attr}, static_cast<std::int64_t>(l.op), code(l.value)};
+  for (const Term& t : l.fluent.args) key.push_back(code(t));
+  auto [it, fresh] = offers_.try_emplace(std::move(key));
+  if (fresh) it->second.written = lib_.may_be_written(l, b);
+  return it->second;
 }
 
 // How far a case's literal is from holding: 0 if a step in the plan may give it, or the initial
