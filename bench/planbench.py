@@ -8,12 +8,12 @@ import time
 HEADER = f'{"status":>8} {"steps":>6} {"refinements":>12} {"backtracks":>11} {"plan ms":>9} {"wall s":>7} {"peak MB":>8}'
 
 
-def run_plan(aipc, include, path, max_nodes, timeout):
+def run_plan(aipc, include, path, max_nodes, timeout, max_steps=5000):
     """Plans `path`; returns (exit code, the figures as one line in HEADER's columns)."""
     start = time.monotonic()
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     p = subprocess.run([aipc, '-v', '-I', include, '--max-nodes', str(max_nodes), '--timeout', str(timeout),
-                        'plan', path], capture_output=True, text=True)
+                        '--max-steps', str(max_steps), 'plan', path], capture_output=True, text=True)
     wall = time.monotonic() - start
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     out = p.stdout + p.stderr
@@ -32,6 +32,7 @@ def add_common_arguments(ap, root):
     ap.add_argument('--max-nodes', type=int, default=200000)
     ap.add_argument('--timeout', type=float, default=120)
     ap.add_argument('--dir', default=None, help='where the generated files go (default: a temporary folder)')
+    ap.add_argument('--max-steps', type=int, default=5000, help="aipc's --max-steps (plans of more steps need it raised)")
 
 
 def sweep(a, header, cases):
@@ -42,7 +43,7 @@ def sweep(a, header, cases):
         path = os.path.join(a.dir, name)
         with open(path, 'w') as f:
             f.write(text)
-        code, line = run_plan(a.aipc, a.include, path, a.max_nodes, a.timeout)
+        code, line = run_plan(a.aipc, a.include, path, a.max_nodes, a.timeout, a.max_steps)
         print(f'{label} {line}', flush=True)
         if code != 0:
             break

@@ -140,13 +140,27 @@ const std::vector<PointMasks>& point_masks() {
 // inconsistent. `convex` false if some label is not convex (the search then decides). On the
 // plans of a rack of boards this replaces a search that propagates over the whole network once
 // per pair it fixes; a pair the check fixes in a closed network (`=` of a task and its first
-// subtask) can make a cycle of `≤` whose points are then one.
+// subtask) can make a cycle of `≤` whose points are then one. The scenario is given as the
+// ranks of the endpoints in that order (as endpoint_ranks gives them), and `fix`, if set,
+// narrows one pair's label: the network is not copied (200 MB at 10 000 steps).
+using Fix = std::optional<std::pair<temporal::Edge, Relation>>;
+
+// The label of (i, j) with `fix` applied.
+Relation fixed_label(const temporal::Network& net, const Fix& fix, NodeId i, NodeId j) {
+  const Relation r = net.get(i, j);
+  if (!fix) return r;
+  const auto [a, b] = fix->first;
+  if (i == a && j == b) return r & fix->second;
+  if (i == b && j == a) return r & fix->second.converse();
+  return r;
+}
+
 struct ConvexScenario {
   bool convex = false, found = false;
-  temporal::Network scenario;
+  std::vector<std::uint32_t> ranks;
 };
 
-ConvexScenario convex_scenario(const temporal::Network& net) {
+ConvexScenario convex_scenario(const temporal::Network& net, const Fix& fix) {
   ConvexScenario out;
   const std::size_t n = net.size();
   const std::vector<PointMasks>& masks = point_masks();
@@ -158,7 +172,7 @@ ConvexScenario convex_scenario(const temporal::Network& net) {
   };
   for (NodeId i = 0; i < n; ++i) {
     for (NodeId j = i + 1; j < n; ++j) {
-      const PointMasks& m = masks[net.get(i, j).bits()];
+      const PointMasks& m = masks[fixed_label(net, fix, i, j).bits()];
       if (!m.convex) return out;
       for (std::size_t k = 0; k < 4; ++k) {
         if (m.mask[k] == 2) parent[find(2 * i + static_cast<std::uint32_t>(k / 2))] = find(2 * j + static_cast<std::uint32_t>(k % 2));
@@ -196,7 +210,7 @@ ConvexScenario convex_scenario(const temporal::Network& net) {
         }
         const std::uint32_t j = cur.column;
         if (j == i) continue;
-        const PointMasks& m = masks[net.get(i, j).bits()];
+        const PointMasks& m = masks[fixed_label(net, fix, i, j).bits()];
         while (cur.k < 2) {
           const std::uint8_t mk = m.mask[2 * e + cur.k];
           const std::uint32_t y = 2 * j + cur.k;
@@ -260,14 +274,25 @@ ConvexScenario convex_scenario(const temporal::Network& net) {
     }
   }
   out.found = true;
-  out.scenario = net;
-  const auto r = [&](std::uint32_t p) { return static_cast<int>(components - 1 - component[cls[p]]); };
+  out.ranks.resize(points);
+  for (std::uint32_t p = 0; p < points; ++p) out.ranks[p] = components - 1 - component[cls[p]];
+  return out;
+}
+
+// True if the ranks order every interval's start before its end and give every pair a base
+// relation of its label (with `fix`): the scenario they stand for lies within the network.
+bool ranks_realise(const std::vector<std::uint32_t>& rank, const temporal::Network& net, const Fix& fix) {
+  const std::size_t n = net.size();
+  if (rank.size() != 2 * n) return false;
+  auto at = [&](std::size_t p) { return static_cast<int>(rank[p]); };
   for (NodeId i = 0; i < n; ++i) {
+    if (rank[2 * std::size_t{i}] >= rank[2 * std::size_t{i} + 1]) return false;
     for (NodeId j = i + 1; j < n; ++j) {
-      out.scenario.set(i, j, Relation(temporal::relate(r(2 * i), r(2 * i + 1), r(2 * j), r(2 * j + 1))));
+      const Base b = temporal::relate(at(2 * std::size_t{i}), at(2 * std::size_t{i} + 1), at(2 * std::size_t{j}), at(2 * std::size_t{j} + 1));
+      if (!fixed_label(net, fix, i, j).contains(b)) return false;
     }
   }
-  return out;
+  return true;
 }
 
 // The ranks of the endpoints (endpoint_ranks) if `scenario` fixes every pair to one base
@@ -476,18 +501,28 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   }
   // The first scenario as the search finds it; the others with one pair fixed at random first,
   // so that they differ where the plan leaves a choice: the pairs whose label is not one base
-  // relation, listed once the first scenario is found (over thousands of steps, a good part of
-  // a second: the deadline is read once a row).
-  std::optional<std::vector<std::pair<NodeId, NodeId>>> open;
-  auto list_open = [&] {
-    open.emplace();
+  // relation, counted once the first scenario is found, the one drawn found by counting again
+  // (listed, they were 400 MB at 10 000 steps; over thousands of steps each count is a good
+  // part of a second: the deadline is read once a row).
+  std::optional<std::size_t> open;
+  auto count_open = [&] {
+    std::size_t count = 0;
     for (NodeId i = 0; i < net.size(); ++i) {
       if (stop.due()) return false;
+      for (NodeId j = i + 1; j < net.size(); ++j) count += net.get(i, j).is_base() ? 0 : 1;
+    }
+    open = count;
+    return true;
+  };
+  // The k-th open pair, in the order of rows; nullopt if stopped on the way.
+  auto open_pair = [&](std::size_t k) -> std::optional<temporal::Edge> {
+    for (NodeId i = 0; i < net.size(); ++i) {
+      if (stop.due()) return std::nullopt;
       for (NodeId j = i + 1; j < net.size(); ++j) {
-        if (!net.get(i, j).is_base()) open->emplace_back(i, j);
+        if (!net.get(i, j).is_base() && k-- == 0) return temporal::Edge{i, j};
       }
     }
-    return true;
+    return std::nullopt;
   };
   Executor exec(d, initial, plan, goals);
   // Each scenario is searched for first from the network as given, without closing it: the
@@ -509,19 +544,22 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   std::optional<std::vector<std::uint32_t>> ranks;
   auto search = [&](std::optional<std::pair<temporal::Edge, Relation>> fix) {
     ranks.reset();
+    // The ranks of a convex network's scenario, when `from` found one without search.
+    std::optional<std::vector<std::uint32_t>> ordered;
     auto from = [&](const temporal::Network& base) {
       if (stop.due()) return stopped();  // the copy below is of the whole network
+      ordered.reset();
+      if (ConvexScenario quick = convex_scenario(base, fix); quick.convex) {
+        temporal::SearchResult r;
+        r.verdict = quick.found ? temporal::Verdict::consistent : temporal::Verdict::inconsistent;
+        if (quick.found) ordered = std::move(quick.ranks);
+        return r;
+      }
       temporal::Network start = base;
       std::vector<temporal::Edge> changed;
       if (fix) {
         start.constrain(fix->first.first, fix->first.second, fix->second);
         changed.push_back(fix->first);
-      }
-      if (ConvexScenario quick = convex_scenario(start); quick.convex) {
-        temporal::SearchResult r;
-        r.verdict = quick.found ? temporal::Verdict::consistent : temporal::Verdict::inconsistent;
-        r.network = std::move(quick.scenario);
-        return r;
       }
       // The search's own time limit counts from its start: it is given what is left of the
       // check's, so that all the scenarios together keep within it.
@@ -529,9 +567,14 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       if (limits.timeout.count() > 0) limits.timeout = stop.remaining();
       return temporal::find_scenario_from(start, changed, limits);
     };
+    // The scenario `from` found, verified against `base`: its endpoints' ranks, or nullopt.
+    auto verified = [&](const temporal::SearchResult& r, const temporal::Network& base) -> std::optional<std::vector<std::uint32_t>> {
+      if (ordered) return ranks_realise(*ordered, base, fix) ? ordered : std::nullopt;
+      return realised_ranks(r.network, base);
+    };
     temporal::SearchResult r = from(net);
     if (r.verdict == temporal::Verdict::inconsistent) return r;
-    if (r.verdict == temporal::Verdict::consistent && (ranks = realised_ranks(r.network, net))) return r;
+    if (r.verdict == temporal::Verdict::consistent && (ranks = verified(r, net))) return r;
     if (stop.due()) return stopped();  // no time left to close the network and search again
     if (!closed) {
       closed = net;
@@ -549,7 +592,7 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       }
     }
     r = from(*closed);
-    if (r.verdict == temporal::Verdict::consistent) ranks = endpoint_ranks(r.network);
+    if (r.verdict == temporal::Verdict::consistent) ranks = ordered ? verified(r, *closed) : endpoint_ranks(r.network);
     return r;
   };
   for (std::size_t s = 0; s < std::max<std::size_t>(1, options.scenarios); ++s) {
@@ -557,12 +600,17 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
     if (s > 0) {
       // Each scenario search sets up arrays the size of the network first, and listing the
       // open pairs reads the deadline as it goes.
-      if (stop.due() || (!open && !list_open())) {
+      if (stop.due() || (!open && !count_open())) {
         out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
         return out;
       }
-      if (open->empty()) break;
-      auto [i, j] = (*open)[std::uniform_int_distribution<std::size_t>(0, open->size() - 1)(rng)];
+      if (*open == 0) break;
+      const std::optional<temporal::Edge> drawn = open_pair(std::uniform_int_distribution<std::size_t>(0, *open - 1)(rng));
+      if (!drawn) {
+        out.failure = "no scenario of the plan's network was found within the limits: " + stop.why();
+        return out;
+      }
+      const auto [i, j] = *drawn;
       std::vector<Base> bases;
       for (Base b : net.get(i, j)) bases.push_back(b);
       fix.emplace(temporal::Edge{i, j}, Relation(bases[std::uniform_int_distribution<std::size_t>(0, bases.size() - 1)(rng)]));

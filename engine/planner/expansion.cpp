@@ -365,6 +365,7 @@ class Expander {
   // (closed) network relates them.
   void link(const model::Task& root) {
     temporal::Network& net = out_.network;
+    net.reserve(out_.nodes.size());  // grown by doubling, 10 000 nodes took room for 16 384 (537 MB)
     for (const ExpansionNode& n : out_.nodes) net.add_node(n.label.empty() ? root.name : n.label);
     for (std::size_t i = 0; i < out_.nodes.size(); ++i) {
       const ExpansionNode& n = out_.nodes[i];

@@ -69,8 +69,8 @@ Flaw Flaws::select() {
   if (separable) return {Flaw::Kind::threat, *separable};
   // Clashes once every condition that can be worked on is: the links and threat resolutions
   // decide most of them, and an order chosen before them is a guess.
-  for (std::size_t i = 0; i < plan_.clashes().size(); ++i) {
-    if (plan_.clashes()[i].done) continue;
+  const Pending& clashes = plan_.pending_clashes();
+  for (std::size_t i = clashes.next(0); i < plan_.clashes().size(); i = clashes.next(i + 1)) {
     if (plan_.clash_effects(plan_.clashes()[i]).first < 0) {
       plan_.set_clash_done(i);  // no longer possible
       continue;

@@ -150,7 +150,10 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     found.erase(std::unique(found.begin(), found.end()), found.end());
     for (int t : found) {
       const Clash c{t, static_cast<int>(s), false};
-      if (clash_effects(c).first >= 0) clashes_.push_back(c);
+      if (clash_effects(c).first >= 0) {
+        clashes_.push_back(c);
+        pending_clashes_.push(true);
+      }
     }
     for (std::size_t k = 0; k < step.effects.size(); ++k) {
       Writers& w = writers_[step.effects[k].fluent.attr];
@@ -275,6 +278,7 @@ void PartialPlan::set_threat_done(std::size_t i) {
 void PartialPlan::set_clash_done(std::size_t i) {
   journal_.push_back({Undo::clash_done, static_cast<std::uint32_t>(i), clashes_[i].done});
   clashes_[i].done = true;
+  pending_clashes_.set(i, false);
 }
 
 void PartialPlan::deactivate_link(int k) {
@@ -338,7 +342,10 @@ void PartialPlan::rollback(const Mark& m) {
         threats_[e.index].done = e.old;
         pending_threats_.set(e.index, !e.old);
         break;
-      case Undo::clash_done: clashes_[e.index].done = e.old; break;
+      case Undo::clash_done:
+        clashes_[e.index].done = e.old;
+        pending_clashes_.set(e.index, !e.old);
+        break;
     }
     journal_.pop_back();
   }
@@ -367,19 +374,20 @@ void PartialPlan::rollback(const Mark& m) {
   threats_.resize(m.threats);
   pending_threats_.truncate(m.threats);
   clashes_.resize(m.clashes);
+  pending_clashes_.truncate(m.clashes);
   resolutions_.resize(m.resolutions);
   interferences_.resize(m.interferences);
   trail_.undo_to(net_, m.trail);
   net_.truncate(m.nodes);
 }
 
-Plan PartialPlan::snapshot() const {
+Plan PartialPlan::snapshot(bool network) const {
   Plan p;
   p.steps = steps_;
   p.links = links_;
   p.resolutions = resolutions_;
   p.interferences = interferences_;
-  p.network = net_;
+  if (network) p.network = net_;
   p.vars = bindings_.vars();
   for (VarId v = 0; v < p.vars.vars.size(); ++v) p.values.push_back(bindings_.resolve(Term::var(v)));
   return p;

@@ -163,8 +163,9 @@ class PartialPlan {
   template <class Visit>
   void visit_writers(const Fluent& f, Visit&& visit) const;
   [[nodiscard]] const std::vector<Threat>& threats() const { return threats_; }
-  /// The threats and open conditions not done, to walk them without the done ones.
+  /// The threats, open conditions and clashes not done, to walk them without the done ones.
   [[nodiscard]] const Pending& pending_threats() const { return pending_threats_; }
+  [[nodiscard]] const Pending& pending_clashes() const { return pending_clashes_; }
   [[nodiscard]] const Pending& pending_open() const { return pending_open_; }
   [[nodiscard]] const std::vector<Clash>& clashes() const { return clashes_; }
 
@@ -189,8 +190,10 @@ class PartialPlan {
   [[nodiscard]] Mark mark() const;
   void rollback(const Mark& m);
 
-  /// The plan as it stands, every variable resolved in `values`.
-  [[nodiscard]] Plan snapshot() const;
+  /// The plan as it stands, every variable resolved in `values`; without its network if
+  /// `network` is false (a copy of the network is the size of the plan squared).
+  [[nodiscard]] Plan snapshot(bool network = true) const;
+  [[nodiscard]] const temporal::Network& network() const { return net_; }
 
  private:
   enum class Undo : std::uint8_t { open_done, link_active, threat_done, clash_done };
@@ -226,7 +229,7 @@ class PartialPlan {
   std::vector<std::uint64_t> order_changed_;  ///< per step: the clock when a label of its narrowed
   std::unordered_map<Symbol, std::vector<int>> links_by_attr_;        ///< links, by their condition's attribute
   std::vector<Threat> threats_;
-  Pending pending_open_, pending_threats_;  ///< in step with open_ and threats_
+  Pending pending_open_, pending_threats_, pending_clashes_;  ///< in step with open_, threats_, clashes_
   std::vector<Clash> clashes_;
   std::vector<Interference> interferences_;
   std::vector<Resolution> resolutions_;

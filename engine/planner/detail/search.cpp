@@ -208,7 +208,7 @@ PlanResult::Status Search::search(PlanResult& out) {
       if (observer_) {
         // Described as the plan stands before the choice is applied.
         r = Refinement{stack.size(), top.offset + top.next, top.total, kind_of(top.flaw),
-                       flaw_text(top.flaw, plan_.snapshot()), choice_text(c), false};
+                       flaw_text(top.flaw, plan_.snapshot(false)), choice_text(c), false};
       }
       applied = flaws_.apply(top.flaw, c);
       if (observer_) {
@@ -270,16 +270,18 @@ bool Search::finish(PlanResult& out) {
       return false;
     }
   }
-  // The snapshot and the grounding each copy a network of the plan's size (tens of MB at
-  // thousands of steps): not once the deadline has passed. The check reads it before its own.
+  // The ground plan holds a copy of the network (tens of MB at thousands of steps): not once
+  // the deadline has passed. The check reads it before its own.
   if (stop_.due()) {
     plan_.rollback(m);
     return false;
   }
-  Plan p = plan_.snapshot();
+  // One copy of the network serves the ground plan's check and then the plan found.
+  Plan p = plan_.snapshot(false);
   std::vector<GroundCondition> goals;
   GroundPlan g = ground(d_, p, &goals);
-  if (stop_.due()) {  // the two copies above take tens of milliseconds at thousands of steps
+  g.network = plan_.network();
+  if (stop_.due()) {  // the copy above takes tens of milliseconds at thousands of steps
     plan_.rollback(m);
     return false;
   }
@@ -297,6 +299,7 @@ bool Search::finish(PlanResult& out) {
   }
   p.classes = std::move(classes);
   p.distinct = std::move(distinct);
+  p.network = std::move(g.network);
   out.plan = std::move(p);
   out.check = c;
   return true;

@@ -71,7 +71,7 @@ std::pair<diag::SourceRange, int> Search::position(const Flaw& f) const {
 
 void Search::report_dead_end(const Flaw& f, std::size_t depth) const {
   const auto [where, step] = position(f);
-  observer_->dead_end(DeadEnd{depth, kind_of(f), flaw_text(f, plan_.snapshot()), where, step});
+  observer_->dead_end(DeadEnd{depth, kind_of(f), flaw_text(f, plan_.snapshot(false)), where, step});
 }
 
 void Search::remember_nearest(const Flaw& f, bool dead_end) {
