@@ -78,15 +78,15 @@ void Trail::undo_to(Network& net, std::size_t mark) {
 }
 
 void PathConsistency::reset(std::size_t n) {
-  if (n_ != n || queued_.size() != n * n) {
-    n_ = n;
-    queued_.assign(n * n, 0);
-  }
+  // Growing the flags keeps them (the plan's network grows by an expansion at a time: zeroing
+  // n² bytes at each took 100 MB a time at 10 000 steps).
+  n_ = n;
+  if (const std::size_t pairs = n * (n - (n > 0 ? 1 : 0)) / 2; queued_.size() < pairs) queued_.resize(pairs, 0);
 }
 
 void PathConsistency::push(NodeId i, NodeId j, Relation label) {
   if (i > j) std::swap(i, j);
-  std::uint8_t& q = queued_[i * n_ + j];
+  std::uint8_t& q = queued_[slot(i, j)];
   const std::size_t w = weights[label.bits()];
   if (q != 0 && q <= w + 1) return;  // already queued, at this weight or lighter
   q = static_cast<std::uint8_t>(w + 1);
@@ -103,7 +103,7 @@ bool PathConsistency::pop(Edge& e) {
     }
     e = b.back();
     b.pop_back();
-    std::uint8_t& q = queued_[e.first * n_ + e.second];
+    std::uint8_t& q = queued_[slot(e.first, e.second)];
     if (q != lowest_ + 1) continue;  // a stale entry: the pair was re-queued lighter, or popped
     q = 0;
     return true;
@@ -145,7 +145,7 @@ PcOutcome PathConsistency::propagate(Network& net, std::span<const Edge> changed
 
 void PathConsistency::abandon() {
   for (std::vector<Edge>& b : buckets_) {
-    for (auto [i, j] : b) queued_[i * n_ + j] = 0;
+    for (auto [i, j] : b) queued_[slot(i, j)] = 0;
     b.clear();
   }
   lowest_ = bucket_count;

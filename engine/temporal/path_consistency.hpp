@@ -121,6 +121,9 @@ class PathConsistency {
   /// Per pair i < j: 0 when not queued, else 1 + the bucket of its live queue entry (entries
   /// left behind in heavier buckets when a label got lighter are skipped when popped).
   std::vector<std::uint8_t> queued_;
+  /// Where pair i < j's flag is: by the larger node first, so that the flags of a network that
+  /// grew keep their places and the new ones start at 0 (all are 0 between calls).
+  static std::size_t slot(NodeId i, NodeId j) { return std::size_t{j} * (j - 1) / 2 + i; }
   struct Change {
     NodeId a, k;
     Relation old;
