@@ -490,11 +490,15 @@ class Executor {
 
 CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,
                        const std::vector<GroundCondition>& goals, const CheckOptions& options) {
+  return check_plan(d, initial, plan, plan.network, goals, options);
+}
+
+CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan, const temporal::Network& net,
+                       const std::vector<GroundCondition>& goals, const CheckOptions& options) {
   CheckResult out;
   // Every part of the check counts against its limit, from here.
   const temporal::Stop stop(options.limits.timeout, options.limits.cancel);
   std::mt19937_64 rng(options.seed);
-  const temporal::Network& net = plan.network;
   if (net.size() != plan.steps.size()) {
     out.failure = "the network and the steps differ in size";
     return out;

@@ -63,5 +63,10 @@ struct CheckResult {
 
 [[nodiscard]] CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan,
                                      const std::vector<GroundCondition>& goals, const CheckOptions& options = {});
+/// The same with the network given apart (`plan.network` is not read): the planner checks its
+/// plan against its own network rather than a copy, which at thousands of steps is hundreds
+/// of MB.
+[[nodiscard]] CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& plan, const temporal::Network& network,
+                                     const std::vector<GroundCondition>& goals, const CheckOptions& options = {});
 
 }  // namespace aip::planner

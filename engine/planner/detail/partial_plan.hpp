@@ -194,6 +194,9 @@ class PartialPlan {
   /// `network` is false (a copy of the network is the size of the plan squared).
   [[nodiscard]] Plan snapshot(bool network = true) const;
   [[nodiscard]] const temporal::Network& network() const { return net_; }
+  /// Moves the network out, leaving the plan without one: for the search's end, when the plan
+  /// found takes it (no copy of hundreds of MB). Nothing else may be asked of the plan then.
+  [[nodiscard]] temporal::Network take_network() { return std::move(net_); }
 
  private:
   enum class Undo : std::uint8_t { open_done, link_active, threat_done, clash_done };

@@ -136,7 +136,7 @@ PlanResult::Status Search::search(PlanResult& out) {
     if (out_of_limits(why)) {
       out.limit = why;
       if (best_.steps.empty() || stack.size() + 1 > best_depth) remember_nearest(flaws_.select(), false);
-      out.plan = best_;
+      out.plan = std::move(best_);  // the search ends here: no copy of its network
       report_failure(nearest_failure_);
       return PlanResult::Status::limit;
     }
@@ -222,18 +222,18 @@ PlanResult::Status Search::search(PlanResult& out) {
     }
     if (!applied && stopped(why)) {  // the last choices failed for the limit, not for the plan
       out.limit = why;
-      out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
+      out.plan = best_.steps.empty() ? plan_.snapshot() : std::move(best_);
       report_failure(nearest_failure_);
       return PlanResult::Status::limit;
     }
     if (!applied && flaws_.hit_step_limit()) {  // some way was cut off by the step limit, not shown to fail
       out.limit = fmt::format("the step limit ({} steps) was reached: a plan would need more steps", limits_.max_steps);
-      out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
+      out.plan = best_.steps.empty() ? plan_.snapshot() : std::move(best_);
       report_failure(nearest_failure_);
       return PlanResult::Status::limit;
     }
     if (!applied) {
-      out.plan = best_.steps.empty() ? plan_.snapshot() : best_;
+      out.plan = best_.steps.empty() ? plan_.snapshot() : std::move(best_);
       report_failure(nearest_failure_.empty() ? "every way of achieving the goal fails" : nearest_failure_);
       return PlanResult::Status::no_plan;
     }
@@ -270,27 +270,22 @@ bool Search::finish(PlanResult& out) {
       return false;
     }
   }
-  // The ground plan holds a copy of the network (tens of MB at thousands of steps): not once
-  // the deadline has passed. The check reads it before its own.
+  // Not once the deadline has passed: the check reads it before its own.
   if (stop_.due()) {
     plan_.rollback(m);
     return false;
   }
-  // One copy of the network serves the ground plan's check and then the plan found.
+  // The plan is checked against the search's own network, not a copy (hundreds of MB at
+  // thousands of steps), and takes it once it passes: the search ends there.
   Plan p = plan_.snapshot(false);
   std::vector<GroundCondition> goals;
-  GroundPlan g = ground(d_, p, &goals);
-  g.network = plan_.network();
-  if (stop_.due()) {  // the copy above takes tens of milliseconds at thousands of steps
-    plan_.rollback(m);
-    return false;
-  }
+  const GroundPlan g = ground(d_, p, &goals);
   // The independent check runs under the search's own deadline and flag: on a plan of
   // thousands of steps its scenario search is the longest part of planning.
   CheckOptions checking;
   checking.limits.timeout = stop_.remaining();
   checking.limits.cancel = stop_.cancel();
-  CheckResult c = check_plan(d_, w_.initial, g, goals, checking);
+  CheckResult c = check_plan(d_, w_.initial, g, plan_.network(), goals, checking);
   if (!c.ok) {
     plan_.rollback(m);
     // Stopped by the deadline, the plan is not shown to fail: the search ends at the limit.
@@ -299,7 +294,7 @@ bool Search::finish(PlanResult& out) {
   }
   p.classes = std::move(classes);
   p.distinct = std::move(distinct);
-  p.network = std::move(g.network);
+  p.network = plan_.take_network();
   out.plan = std::move(p);
   out.check = c;
   return true;

@@ -75,6 +75,7 @@ void Search::report_dead_end(const Flaw& f, std::size_t depth) const {
 }
 
 void Search::remember_nearest(const Flaw& f, bool dead_end) {
+  best_ = Plan{};  // the old one's network goes first: two copies at once are 1.3 GB at 18 000 steps
   best_ = plan_.snapshot();
   best_open_.clear();
   for (const Open& o : plan_.open()) {
