@@ -193,9 +193,10 @@ TEST(CheckPlan, AgreesWithDirectSimulationOnSequentialPlans) {
 // network is inconsistent, no plan) and executes the steps instant by instant: the effects of
 // the steps ending there (two different values for one attribute are a conflict), then the
 // conditions of those starting there, then the goal at the end.
-// True if some placement of the endpoints of the network's intervals on 2n instants realises
-// every label (brute force: every assignment of instants to endpoints).
-bool placeable(const temporal::Network& net) {
+// The first placement (each endpoint's instant, in the order of a count in base 2n) of the
+// endpoints of the network's intervals on 2n instants that realises every label, or nullopt
+// (brute force: every assignment of instants to endpoints).
+std::optional<std::vector<int>> placement(const temporal::Network& net) {
   const auto n = static_cast<int>(net.size());
   const int points = 2 * n;
   std::vector<int> at(static_cast<std::size_t>(points));
@@ -213,9 +214,9 @@ bool placeable(const temporal::Network& net) {
         ok = net.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).contains(base);
       }
     }
-    if (ok) return true;
+    if (ok) return at;
   }
-  return false;
+  return std::nullopt;
 }
 
 // A convex relation at random: the bases whose endpoints meet one point constraint (<, ≤, =,
@@ -263,29 +264,8 @@ TEST(CheckPlan, AgreesWithBruteForcePlacementsOnAtomicNetworks) {
       }
     }
     // A placement realising every relation.
-    std::vector<int> at(static_cast<std::size_t>(2 * n), 0);
-    std::optional<std::vector<int>> placed;
+    const std::optional<std::vector<int>> placed = placement(p.network);
     const int points = 2 * n;
-    long all = 1;
-    for (int k = 0; k < points; ++k) all *= points;
-    for (long code = 0; code < all; ++code) {
-      long c = code;
-      for (int k = 0; k < points; ++k, c /= points) at[static_cast<std::size_t>(k)] = static_cast<int>(c % points);
-      bool ok = true;
-      for (int a = 0; a < n && ok; ++a) {
-        const auto sa = at[static_cast<std::size_t>(2 * a)], ea = at[static_cast<std::size_t>(2 * a + 1)];
-        ok = sa < ea;
-        for (int b = a + 1; b < n && ok; ++b) {
-          const auto sb = at[static_cast<std::size_t>(2 * b)], eb = at[static_cast<std::size_t>(2 * b + 1)];
-          ok = sb < eb && temporal::relate(sa, ea, sb, eb) ==
-                              p.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)).first();
-        }
-      }
-      if (ok) {
-        placed = at;
-        break;
-      }
-    }
     std::vector<GroundCondition> goals;
     if (rng() % 2) goals.push_back(f.needs(attrs[rng() % 2], rng() % 2 ? f.yes : f.no));
     bool expect = placed.has_value();
@@ -341,7 +321,7 @@ TEST(CheckPlan, FindsAScenarioExactlyWhenSomePlacementRealisesEveryLabel) {
         p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b), r);
       }
     }
-    const bool realisable = placeable(p.network);
+    const bool realisable = placement(p.network).has_value();
     const CheckResult c = check_plan(f.d, State{}, p, {});
     EXPECT_EQ(c.ok, realisable) << "trial " << trial << ": " << c.failure;
     ++(realisable ? consistent : inconsistent);
@@ -367,7 +347,7 @@ TEST(CheckPlan, OrdersConvexNetworksExactlyWhenSomePlacementRealisesEveryLabel) 
     p.network = temporal::Network(n);
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) p.network.set(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b), random_convex(rng));
-    const bool realisable = placeable(p.network);
+    const bool realisable = placement(p.network).has_value();
     if (trial % 2 == 0 && !temporal::enforce_path_consistency(p.network).consistent) {
       EXPECT_FALSE(realisable) << "trial " << trial;
       ++inconsistent;
