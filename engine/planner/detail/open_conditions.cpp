@@ -254,13 +254,11 @@ void Flaws::add_insertions(std::size_t i, std::vector<Choice>& out) {
 // The two kinds of establisher already there, tested alike by the alternatives and by their
 // count: an effect of step s in the plan, a fact of the initial state.
 bool Flaws::step_gives(std::size_t s, const Effect& x, const Open& o) const {
-  // The order first: one label read, and most steps writing the attribute of a condition in a
-  // long plan come after it (the bindings' test scans their inequalities).
-  const auto p = static_cast<int>(s);
-  if (p == o.step || (plan_.rel(p, o.step) & ends_before_start).is_empty()) return false;
+  // The order first: a label or two read, and most steps writing the attribute of a condition
+  // in a long plan come after it (the bindings' test scans their inequalities).
+  if (!can_precede(static_cast<int>(s), o)) return false;
   const Bindings& b = plan_.bindings();
-  return b.possibly_same(x.fluent, o.lit.fluent) && b.possibly_satisfies(x.value, o.lit.op, o.lit.value) &&
-         can_precede(p, o);
+  return b.possibly_same(x.fluent, o.lit.fluent) && b.possibly_satisfies(x.value, o.lit.op, o.lit.value);
 }
 
 bool Flaws::fact_gives(const Fluent& f, ConstId v, const Literal& l) const {
