@@ -129,6 +129,19 @@ const std::vector<PointMasks>& point_masks() {
   return table;
 }
 
+// A pair of the network narrowed to one of its bases, by a scenario after the first.
+using Fix = std::optional<std::pair<temporal::Edge, Relation>>;
+
+// The label of (i, j) with `fix` applied.
+Relation fixed_label(const temporal::Network& net, const Fix& fix, NodeId i, NodeId j) {
+  const Relation r = net.get(i, j);
+  if (!fix) return r;
+  const auto [a, b] = fix->first;
+  if (i == a && j == b) return r & fix->second;
+  if (i == b && j == a) return r & fix->second.converse();
+  return r;
+}
+
 // A scenario of a network whose labels are all convex, found without search: every label is
 // then what its endpoints' point constraints (<, ≤, =) say, and such constraints are
 // satisfiable exactly when no cycle of them holds a `<` (van Beek, "Reasoning about
@@ -143,18 +156,6 @@ const std::vector<PointMasks>& point_masks() {
 // subtask) can make a cycle of `≤` whose points are then one. The scenario is given as the
 // ranks of the endpoints in that order (as endpoint_ranks gives them), and `fix`, if set,
 // narrows one pair's label: the network is not copied (200 MB at 10 000 steps).
-using Fix = std::optional<std::pair<temporal::Edge, Relation>>;
-
-// The label of (i, j) with `fix` applied.
-Relation fixed_label(const temporal::Network& net, const Fix& fix, NodeId i, NodeId j) {
-  const Relation r = net.get(i, j);
-  if (!fix) return r;
-  const auto [a, b] = fix->first;
-  if (i == a && j == b) return r & fix->second;
-  if (i == b && j == a) return r & fix->second.converse();
-  return r;
-}
-
 struct ConvexScenario {
   bool convex = false, found = false;
   std::vector<std::uint32_t> ranks;
@@ -546,7 +547,7 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
   };
   // The ranks of the endpoints of the scenario `search` last found, computed as it is verified.
   std::optional<std::vector<std::uint32_t>> ranks;
-  auto search = [&](std::optional<std::pair<temporal::Edge, Relation>> fix) {
+  auto search = [&](Fix fix) {
     ranks.reset();
     // The ranks of a convex network's scenario, when `from` found one without search.
     std::optional<std::vector<std::uint32_t>> ordered;
@@ -596,11 +597,11 @@ CheckResult check_plan(const Domain& d, const State& initial, const GroundPlan& 
       }
     }
     r = from(*closed);
-    if (r.verdict == temporal::Verdict::consistent) ranks = ordered ? verified(r, *closed) : endpoint_ranks(r.network);
+    if (r.verdict == temporal::Verdict::consistent) ranks = verified(r, *closed);
     return r;
   };
   for (std::size_t s = 0; s < std::max<std::size_t>(1, options.scenarios); ++s) {
-    std::optional<std::pair<temporal::Edge, Relation>> fix;
+    Fix fix;
     if (s > 0) {
       // Each scenario search sets up arrays the size of the network first, and listing the
       // open pairs reads the deadline as it goes.
