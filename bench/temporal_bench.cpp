@@ -35,7 +35,7 @@ struct Options {
   std::size_t pt_n = 100;
   std::size_t pt_seeds = 100;
   double pt_from = 7.0, pt_to = 14.0, pt_step = 0.5;
-  aip::temporal::SearchStrategy strategy;  // --restarts, --restart-cutoff, --seed, --no-nogoods
+  aip::temporal::SearchStrategy strategy;  // --restarts, --restart-cutoff, --seed, --no-nogoods, --propagation
 };
 
 Options options;
@@ -292,6 +292,11 @@ void register_benchmarks() {
   search_one(200, 9.5, "decide/A(200,9.5,6.5)");
   search_one(500, 9.5, "decide/A(500,9.5,6.5)");
   search_one(100, 11, "decide/A(100,11,6.5)");
+  // Large and sparse: the completion of the constraint graph holds 3 % and 10 % of the pairs
+  // (--propagation=full against the default, docs/performance.md "Sparse networks").
+  search_one(1000, 3, "decide/A(1000,3,6.5)");
+  search_one(1000, 5, "decide/A(1000,5,6.5)");
+  search_one(2000, 4, "decide/A(2000,4,6.5)");
   benchmark::RegisterBenchmark("assertions/add_then_retract/100", add_then_retract)
       ->UseManualTime()
       ->Unit(kMillisecond);
@@ -323,6 +328,11 @@ bool read_own_flags(int& argc, char** argv) {
        }},
       {"--restart-cutoff", [](const char* v) { options.strategy.cutoff = std::strtoull(v, nullptr, 10); }},
       {"--seed", [](const char* v) { options.strategy.seed = std::strtoull(v, nullptr, 10); }},
+      {"--propagation",
+       [](const char* v) {
+         options.strategy.propagation =
+             std::string_view(v) == "partial" ? aip::temporal::Propagation::partial : aip::temporal::Propagation::full;
+       }},
   };
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
@@ -363,7 +373,8 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("search strategy",
                               std::string(to_string(options.strategy.restarts)) + " restarts, cutoff " +
                                   std::to_string(options.strategy.cutoff) + ", seed " + std::to_string(options.strategy.seed) +
-                                  (options.strategy.nogoods ? ", nogoods" : ", no nogoods"));
+                                  (options.strategy.nogoods ? ", nogoods" : ", no nogoods") + ", " +
+                                  std::string(to_string(options.strategy.propagation)) + " propagation");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -103,6 +103,7 @@ add_library(aip
   temporal/hierarchy.cpp
   temporal/search.cpp
   temporal/nogoods.cpp
+  temporal/sparse.cpp
   temporal/minimal.cpp
   temporal/explain.cpp
   temporal/assertions.cpp

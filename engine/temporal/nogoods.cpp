@@ -3,11 +3,9 @@
 
 #include <algorithm>
 
+#include "aip/temporal/sparse.hpp"
+
 namespace aip::temporal::detail {
-
-bool Nogoods::holds(const Network& net, const Decision& d) { return (net.get(d.edge.first, d.edge.second) & ~d.part).is_empty(); }
-
-bool Nogoods::refuted(const Network& net, const Decision& d) { return (net.get(d.edge.first, d.edge.second) & d.part).is_empty(); }
 
 void Nogoods::add(std::vector<Decision> literals) {
   if (literals.empty()) return;
@@ -35,7 +33,8 @@ void Nogoods::add(std::vector<Decision> literals) {
   all_.push_back({std::move(literals), 0});
 }
 
-Nogoods::Outcome Nogoods::propagate(const Network& net, const std::vector<Edge>& changed) {
+template <typename Net>
+Nogoods::Outcome Nogoods::propagate(const Net& net, const std::vector<Edge>& changed) {
   Outcome out;
   ++calls_;
   for (Edge e : changed) {
@@ -67,5 +66,8 @@ Nogoods::Outcome Nogoods::propagate(const Network& net, const std::vector<Edge>&
   }
   return out;
 }
+
+template Nogoods::Outcome Nogoods::propagate(const Network&, const std::vector<Edge>&);
+template Nogoods::Outcome Nogoods::propagate(const SparseNetwork&, const std::vector<Edge>&);
 
 }  // namespace aip::temporal::detail

@@ -17,6 +17,8 @@ namespace aip::temporal {
 
 using Edge = std::pair<NodeId, NodeId>;
 
+class SparseNetwork;
+
 /// Old labels of changed pairs, in change order; undoing restores them newest first.
 class Trail {
  public:
@@ -31,6 +33,7 @@ class Trail {
   [[nodiscard]] std::size_t mark() const { return entries_.size(); }
   /// Restores every label changed since `mark` and forgets those entries.
   void undo_to(Network& net, std::size_t mark);
+  void undo_to(SparseNetwork& net, std::size_t mark);
   /// Forgets every entry: the current labels become the base line.
   void forget() { entries_.clear(); }
 

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <type_traits>
 
 #include "aip/temporal/detail/nogoods.hpp"
+#include "aip/temporal/sparse.hpp"
 #include "aip/temporal/subclass.hpp"
 
 namespace aip::temporal {
@@ -20,6 +22,15 @@ std::string_view to_string(Restarts r) {
     case Restarts::luby: return "luby";
   }
   return "none";
+}
+
+std::string_view to_string(Propagation p) {
+  switch (p) {
+    case Propagation::automatic: return "automatic";
+    case Propagation::full: return "full";
+    case Propagation::partial: return "partial";
+  }
+  return "automatic";
 }
 
 std::string_view to_string(Verdict v) {
@@ -94,9 +105,21 @@ using detail::Nogoods;
 // domain sizes, as in GQR. The search so learns where the network is over-constrained and
 // turns there first; on the hard A(n, d, 6.5) networks that cuts the nodes by an order of
 // magnitude against choosing by label alone.
+// Dense (Network, PathConsistency: every pair a variable) or sparse (SparseNetwork,
+// PartialPathConsistency: the chordal graph's edges only; no scenarios).
+std::size_t slot_count(const Network& net) { return net.size() * net.size(); }
+std::size_t slot_count(const SparseNetwork& net) { return net.edge_count(); }
+std::size_t slot_of(const Network& net, Edge e) {
+  return e.first < e.second ? std::size_t{e.first} * net.size() + e.second : std::size_t{e.second} * net.size() + e.first;
+}
+std::size_t slot_of(const SparseNetwork& net, Edge e) { return *net.edge(e.first, e.second); }
+
+template <typename Net, typename Pc>
 class Searcher {
+  static constexpr bool dense = std::is_same_v<Net, Network>;
+
  public:
-  Searcher(Network& net, SearchBudget& budget, SearchStats& stats)
+  Searcher(Net& net, SearchBudget& budget, SearchStats& stats)
       : net_(net), budget_(budget), stats_(stats), splitter_(ord_horn_splitter()), horn_(ord_horn_class()),
         n_(static_cast<NodeId>(net.size())), strategy_(budget.strategy()), random_(strategy_.seed), nogoods_(n_) {
     // One propagation over thousands of nodes can outlast the deadline by itself: it reads the
@@ -109,16 +132,20 @@ class Searcher {
   /// was on entry, keeping the conflict counts and, as nogoods, what the abandoned run had
   /// refuted.
   std::optional<bool> refine_to_ord_horn() {
-    listed_.assign(std::size_t{n_} * n_, 0);
-    conflicts_.assign(std::size_t{n_} * n_, 1);
-    // Listing every pair of thousands of nodes takes a good part of a second: the deadline is
-    // read once a row.
-    for (NodeId i = 0; i < n_; ++i) {
-      if (budget_.stop().due()) {
-        budget_.stopped();
-        return std::nullopt;
+    listed_.assign(slot_count(net_), 0);
+    conflicts_.assign(slot_count(net_), 1);
+    if constexpr (dense) {
+      // Listing every pair of thousands of nodes takes a good part of a second: the deadline is
+      // read once a row.
+      for (NodeId i = 0; i < n_; ++i) {
+        if (budget_.stop().due()) {
+          budget_.stopped();
+          return std::nullopt;
+        }
+        for (NodeId j = i + 1; j < n_; ++j) list({i, j});
       }
-      for (NodeId j = i + 1; j < n_; ++j) list({i, j});
+    } else {
+      for (EdgeId e = 0; e < net_.edge_count(); ++e) list(net_.ends(e));
     }
     root_ = trail_.mark();
     for (std::uint64_t run = 1;; ++run) {
@@ -138,7 +165,9 @@ class Searcher {
   }
   /// Fixes every label to one base relation. Precondition: all labels ORD-Horn and the network
   /// path-consistent, so path consistency decides each step and one base always works.
-  std::optional<bool> fix_scenario() {
+  std::optional<bool> fix_scenario()
+    requires dense
+  {
     for (NodeId i = 0; i < n_; ++i) {
       for (NodeId j = i + 1; j < n_; ++j) {
         Relation label = net_.get(i, j);
@@ -160,7 +189,7 @@ class Searcher {
     return true;
   }
 
-  PathConsistency& pc() { return pc_; }
+  Pc& pc() { return pc_; }
 
  private:
   struct Frame {
@@ -230,8 +259,12 @@ class Searcher {
 
   [[nodiscard]] std::vector<Edge> all_edges() const {
     std::vector<Edge> out;
-    for (NodeId i = 0; i < n_; ++i) {
-      for (NodeId j = i + 1; j < n_; ++j) out.emplace_back(i, j);
+    if constexpr (dense) {
+      for (NodeId i = 0; i < n_; ++i) {
+        for (NodeId j = i + 1; j < n_; ++j) out.emplace_back(i, j);
+      }
+    } else {
+      for (EdgeId e = 0; e < net_.edge_count(); ++e) out.push_back(net_.ends(e));
     }
     return out;
   }
@@ -270,15 +303,12 @@ class Searcher {
     return true;
   }
 
-  [[nodiscard]] std::size_t index(NodeId i, NodeId j) const {
-    return i < j ? std::size_t{i} * n_ + j : std::size_t{j} * n_ + i;
-  }
-
   // Keeps `open_` a superset of the pairs outside ORD-Horn: a pair joins once its label leaves
   // the class and stays (a later undo may bring it back in; select skips it then).
   void list(Edge e) {
-    std::uint8_t& listed = listed_[index(e.first, e.second)];
-    if (!listed && !horn_.contains(net_.get(e.first, e.second))) listed = 1, open_.push_back(e);
+    const std::size_t slot = slot_of(net_, e);
+    std::uint8_t& listed = listed_[slot];
+    if (!listed && !horn_.contains(net_.get(e.first, e.second))) listed = 1, open_.push_back({e, slot});
   }
 
   // The open pair with the least label weight per conflict; on ties the first listed, or after
@@ -286,11 +316,13 @@ class Searcher {
   [[nodiscard]] std::optional<Edge> select() {
     std::optional<Edge> best;
     std::uint64_t best_weight = 0, best_conflicts = 1, ties = 0;
-    for (Edge e : open_) {
-      Relation r = net_.get(e.first, e.second);
+    for (const auto [e, slot] : open_) {
+      Relation r;
+      if constexpr (dense) r = net_.get(e.first, e.second);
+      else r = net_.label(static_cast<EdgeId>(slot));
       if (horn_.contains(r)) continue;
       auto weight = static_cast<std::uint64_t>(label_weight(r));
-      std::uint64_t conflicts = conflicts_[index(e.first, e.second)];
+      std::uint64_t conflicts = conflicts_[slot];
       if (!best || weight * best_conflicts < best_weight * conflicts) {
         best = e, best_weight = weight, best_conflicts = conflicts, ties = 1;
       } else if (randomised_ && weight * best_conflicts == best_weight * conflicts &&
@@ -329,12 +361,12 @@ class Searcher {
     if (conflicts_.empty()) return;
     auto [a, b] = out.empty_edge;
     auto [i, j] = out.via;
-    ++conflicts_[index(a, b)];
+    ++conflicts_[slot_of(net_, {a, b})];
     if (out.via == out.empty_edge) return;
-    ++conflicts_[index(i, j)];
+    ++conflicts_[slot_of(net_, {i, j})];
     NodeId k = a == i || a == j ? b : a;      // the node of the emptied pair outside via
     NodeId other = a == i || b == i ? j : i;  // the node of via outside the emptied pair
-    ++conflicts_[index(other, k)];
+    ++conflicts_[slot_of(net_, {other, k})];
   }
 
   // Tries the frame's next branch; false when both failed (the network is as on entry then).
@@ -351,17 +383,22 @@ class Searcher {
     return false;
   }
 
-  Network& net_;
+  struct Open {
+    Edge edge;
+    std::size_t slot;
+  };
+
+  Net& net_;
   SearchBudget& budget_;
   SearchStats& stats_;
   const OrdHornSplitter& splitter_;
   const RelationClass& horn_;
   const NodeId n_;
-  PathConsistency pc_;
+  Pc pc_;
   Trail trail_;
-  std::vector<Edge> open_;               // every pair whose label was outside ORD-Horn
-  std::vector<std::uint8_t> listed_;     // per pair i < j: in open_
-  std::vector<std::uint32_t> conflicts_;  // per pair i < j: 1 + the failures it took part in
+  std::vector<Open> open_;                // every pair whose label was outside ORD-Horn
+  std::vector<std::uint8_t> listed_;      // per pair (slot_of): in open_
+  std::vector<std::uint32_t> conflicts_;  // per pair (slot_of): 1 + the failures it took part in
   const SearchStrategy strategy_;
   std::mt19937_64 random_;
   bool randomised_ = false;  // ties broken at random: from the first restart on
@@ -397,7 +434,7 @@ SearchResult search(Network net, std::span<const Edge> changed, bool want_scenar
     return result;
   }
   Network input = net;
-  Searcher searcher(net, budget, result.stats);
+  Searcher<Network, PathConsistency> searcher(net, budget, result.stats);
   auto finish = [&](Verdict v) {
     result.verdict = v;
     result.stats.pc = searcher.pc().stats();
@@ -424,8 +461,43 @@ SearchResult search(Network net, std::span<const Edge> changed, bool want_scenar
 
 namespace {
 
+// Decides consistency over the chordal completion: the searcher splits only its edges' labels,
+// and partial path consistency decides once all of them are ORD-Horn (docs/temporal.md).
+SearchResult sparse_search(const Network& net, SparseNetwork sparse, SearchBudget& budget) {
+  SearchResult result;
+  Searcher<SparseNetwork, PartialPathConsistency> searcher(sparse, budget, result.stats);
+  auto finish = [&](Verdict v) {
+    result.verdict = v;
+    result.stats.pc = searcher.pc().stats();
+    result.network = net;
+    if (v == Verdict::consistent) sparse.narrow(result.network);
+    if (v == Verdict::unknown) result.limit_reached = budget.exhausted();
+    return std::move(result);
+  };
+  if (const PcOutcome pc = searcher.pc().enforce(sparse); !pc.consistent) {
+    if (pc.stopped) budget.stopped();
+    return finish(pc.stopped ? Verdict::unknown : Verdict::inconsistent);
+  }
+  std::optional<bool> ok = searcher.refine_to_ord_horn();
+  if (!ok) return finish(Verdict::unknown);
+  return finish(*ok ? Verdict::consistent : Verdict::inconsistent);
+}
+
 SearchResult run(const Network& net, const SearchLimits& limits, bool want_scenario) {
   SearchBudget budget(limits);
+  const Propagation how = limits.strategy.propagation;
+  if (!want_scenario && how != Propagation::full && (how == Propagation::partial || net.size() >= 64)) {
+    if (budget.stop().due()) {
+      budget.stopped();
+      SearchResult result;
+      result.limit_reached = budget.exhausted();
+      result.network = net;
+      return result;
+    }
+    SparseNetwork sparse(net);
+    const std::size_t pairs = net.size() * (net.size() - 1) / 2;
+    if (how == Propagation::partial || sparse.edge_count() * 5 <= pairs) return sparse_search(net, std::move(sparse), budget);
+  }
   std::vector<Edge> all;
   for (NodeId i = 0; i < net.size(); ++i)
     for (NodeId j = i + 1; j < net.size(); ++j)

@@ -20,6 +20,15 @@ enum class Restarts : std::uint8_t { none, geometric, luby };
 
 [[nodiscard]] std::string_view to_string(Restarts r);
 
+/// What the search for a verdict propagates over: every pair of the network (path consistency),
+/// or the edges of the chordal completion of its constraint graph (partial path consistency,
+/// sparse.hpp); `automatic` takes the partial form for networks of at least 64 nodes whose
+/// completion holds at most a fifth of the pairs, where it is the faster (docs/performance.md).
+/// Every form gives the same verdict; scenarios and minimal networks always use the full form.
+enum class Propagation : std::uint8_t { automatic, full, partial };
+
+[[nodiscard]] std::string_view to_string(Propagation p);
+
 /// How the consistency search runs (not a bound: it changes no verdict, only the time to it).
 struct SearchStrategy {
   Restarts restarts = Restarts::geometric;
@@ -30,6 +39,7 @@ struct SearchStrategy {
   /// restart gets the same answer as without restarts); a given seed gives the same search.
   std::uint64_t seed = 1;
   bool nogoods = true;  ///< record nogoods at each restart and propagate them afterwards
+  Propagation propagation = Propagation::automatic;  ///< for deciding consistency (not for scenarios)
 };
 
 /// Bounds on a search. A search that reaches one answers `unknown`, never a guess. The
@@ -63,8 +73,10 @@ struct SearchStats {
 
 struct SearchResult {
   Verdict verdict = Verdict::unknown;
-  /// consistent: a scenario if one was asked for, else a path-consistent ORD-Horn refinement;
-  /// inconsistent or unknown: the input network.
+  /// consistent: a scenario if one was asked for, else a refinement of the input whose labels
+  /// are ORD-Horn and path-consistent (Propagation::full) or, with Propagation::partial, the
+  /// input with the chordal completion's edges narrowed to ORD-Horn labels that are partially
+  /// path-consistent; inconsistent or unknown: the input network.
   Network network;
   SearchStats stats;
   std::string limit_reached;  ///< for unknown: which limit stopped the search

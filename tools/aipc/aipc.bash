@@ -44,7 +44,7 @@ _aipc() {
     fi
 
     local global='--diagnostics --color -o --output --max-nodes --timeout --restarts --restart-cutoff --seed
-        --no-nogoods --max-input-bytes --max-network-nodes --max-files --max-ancestors --max-steps --max-declarations
+        --no-nogoods --propagation --max-input-bytes --max-network-nodes --max-files --max-ancestors --max-steps --max-declarations
         -I --include -v --verbose
         -q --quiet -h --help --version --list-targets'
     local commands='check dump temporal plan explain translate agents compile pddl'
@@ -55,7 +55,7 @@ _aipc() {
     for ((i = 1; i < cword; i++)); do
         w=${words[i]}
         case $w in
-            -o | --output | --diagnostics | --color | --max-nodes | --timeout | --restarts | --restart-cutoff | --seed | \
+            -o | --output | --diagnostics | --color | --max-nodes | --timeout | --restarts | --restart-cutoff | --seed | --propagation | \
                 --max-input-bytes | --max-network-nodes | --max-files | --max-ancestors | --max-steps | --max-declarations | \
                 -I | --include | --problem | \
                 --method | --max-orderings | --max-frontier | --agent | --target | -O | --option | --speak | --format | \
@@ -79,6 +79,7 @@ _aipc() {
         --diagnostics) COMPREPLY=($(compgen -W 'text json' -- "$cur")); return ;;
         --color) COMPREPLY=($(compgen -W 'auto always never' -- "$cur")); return ;;
         --restarts) COMPREPLY=($(compgen -W 'none geometric luby' -- "$cur")); return ;;
+        --propagation) COMPREPLY=($(compgen -W 'auto full partial' -- "$cur")); return ;;
         --method) COMPREPLY=($(compgen -W 'endpoint closure' -- "$cur")); return ;;
         --search) COMPREPLY=($(compgen -W 'gbfs-ff gbfs-add pocl auto' -- "$cur")); return ;;
         --flaws) COMPREPLY=($(compgen -W 'lcfr mc' -- "$cur")); return ;;

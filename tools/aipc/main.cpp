@@ -80,10 +80,20 @@ int main(int argc, char** argv) {
          "how the temporal consistency search restarts: none, geometric or luby (default geometric)")
       ->check(CLI::IsMember({"none", "geometric", "luby"}));
   count("--restart-cutoff", o.strategy.cutoff, 1, std::numeric_limits<std::uint32_t>::max(),
-        "backtracks before the first restart, or the Luby unit (default 10)");
+        "backtracks before the first restart, or the Luby unit (default 25)");
   count("--seed", o.strategy.seed, 0, std::numeric_limits<decltype(o.strategy.seed)>::max(),
         "seed of the random tie-breaking after a restart (default 1)");
   app.add_flag_callback("--no-nogoods", [&o] { o.strategy.nogoods = false; }, "restart without recording nogoods");
+  app.add_option_function<std::string>(
+         "--propagation",
+         [&o](const std::string& p) {
+           o.strategy.propagation = p == "full"      ? aip::temporal::Propagation::full
+                                    : p == "partial" ? aip::temporal::Propagation::partial
+                                                     : aip::temporal::Propagation::automatic;
+         },
+         "what deciding temporal consistency propagates over: full (every pair), partial (the chordal completion "
+         "of the constraint graph) or auto (partial for large sparse networks; the default)")
+      ->check(CLI::IsMember({"auto", "full", "partial"}));
   count("--max-input-bytes", o.max_input_bytes, 1, std::numeric_limits<std::uint32_t>::max(),
         "largest input file read (default 64 MiB; at most 4 GiB - 1, the reach of a source position)");
   count("--max-network-nodes", o.max_network_nodes, 1, 1U << 20U,

@@ -35,7 +35,9 @@ class Nogoods {
     bool conflict = false;
     std::vector<Decision> units;  ///< edge and the part its label must lose
   };
-  Outcome propagate(const Network& net, const std::vector<Edge>& changed);
+  /// `Net` is Network or SparseNetwork.
+  template <typename Net>
+  Outcome propagate(const Net& net, const std::vector<Edge>& changed);
 
  private:
   struct Nogood {
@@ -45,8 +47,14 @@ class Nogoods {
   [[nodiscard]] std::size_t index(Edge e) const {
     return e.first < e.second ? std::size_t{e.first} * n_ + e.second : std::size_t{e.second} * n_ + e.first;
   }
-  static bool holds(const Network& net, const Decision& d);
-  static bool refuted(const Network& net, const Decision& d);
+  template <typename Net>
+  static bool holds(const Net& net, const Decision& d) {
+    return (net.get(d.edge.first, d.edge.second) & ~d.part).is_empty();
+  }
+  template <typename Net>
+  static bool refuted(const Net& net, const Decision& d) {
+    return (net.get(d.edge.first, d.edge.second) & d.part).is_empty();
+  }
 
   NodeId n_;
   std::vector<Nogood> all_;
