@@ -330,8 +330,10 @@ bool read_own_flags(int& argc, char** argv) {
       {"--seed", [](const char* v) { options.strategy.seed = std::strtoull(v, nullptr, 10); }},
       {"--propagation",
        [](const char* v) {
-         options.strategy.propagation =
-             std::string_view(v) == "partial" ? aip::temporal::Propagation::partial : aip::temporal::Propagation::full;
+         const std::string_view p = v;
+         options.strategy.propagation = p == "full"      ? aip::temporal::Propagation::full
+                                        : p == "partial" ? aip::temporal::Propagation::partial
+                                                         : aip::temporal::Propagation::automatic;
        }},
   };
   int kept = 1;
