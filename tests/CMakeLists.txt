@@ -37,14 +37,17 @@ if(TARGET _aip AND AIP_BUILD_TOOLS)
     ENVIRONMENT "PYTHONPATH=${AIP_PYTHON_DIR};AIPC=$<TARGET_FILE:aipc>;${AIP_PYTHON_ENV}")
 endif()
 
-# The installed package works for a project outside the tree.
-add_test(NAME install.consumer
-         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install
-                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DROOT=${PROJECT_SOURCE_DIR} -DAIPC=$<TARGET_FILE:aipc>
-                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-                 -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=$<$<TARGET_EXISTS:_aip>:${Python_EXECUTABLE}> -DPRELOAD=${AIP_PRELOAD}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
-set_tests_properties(install.consumer PROPERTIES LABELS install)
+# The installed package works for a project outside the tree (it runs the installed aipc, so
+# only where the tools are built: a fuzzing build is configured without them).
+if(AIP_BUILD_TOOLS)
+  add_test(NAME install.consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DROOT=${PROJECT_SOURCE_DIR} -DAIPC=$<TARGET_FILE:aipc>
+                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=$<$<TARGET_EXISTS:_aip>:${Python_EXECUTABLE}> -DPRELOAD=${AIP_PRELOAD}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
+  set_tests_properties(install.consumer PROPERTIES LABELS install)
+endif()
 
 # libFuzzer targets, clang only (scripts/fuzz.sh; docs/fuzzing.md); the replay of their
 # regression corpus in every build.

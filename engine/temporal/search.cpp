@@ -494,9 +494,9 @@ SearchResult run(const Network& net, const SearchLimits& limits, bool want_scena
       result.network = net;
       return result;
     }
-    SparseNetwork sparse(net);
     const std::size_t pairs = net.size() * (net.size() - 1) / 2;
-    if (how == Propagation::partial || sparse.edge_count() * 5 <= pairs) return sparse_search(net, std::move(sparse), budget);
+    SparseNetwork sparse(net, how == Propagation::partial ? ~std::size_t{0} : pairs / 5);
+    if (sparse.size() == net.size()) return sparse_search(net, std::move(sparse), budget);
   }
   std::vector<Edge> all;
   for (NodeId i = 0; i < net.size(); ++i)

@@ -10,7 +10,7 @@
 
 namespace aip::temporal {
 
-SparseNetwork::SparseNetwork(const Network& net) {
+SparseNetwork::SparseNetwork(const Network& net, std::size_t max_edges) {
   const auto n = static_cast<NodeId>(net.size());
   std::vector<std::vector<NodeId>> work(n);  // the graph still being eliminated, unsorted
   std::vector<Edge> edges;
@@ -18,12 +18,18 @@ SparseNetwork::SparseNetwork(const Network& net) {
     for (NodeId j = i + 1; j < n; ++j) {
       if (!net.get(i, j).is_universal()) work[i].push_back(j), work[j].push_back(i), edges.emplace_back(i, j);
     }
+    if (edges.size() > max_edges) return;  // nothing built yet
   }
   // Least degree first, by a heap with stale entries skipped; eliminating v makes its
   // remaining neighbours a clique (the fill edges) and leaves the graph.
   using Entry = std::pair<std::size_t, NodeId>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
   for (NodeId i = 0; i < n; ++i) heap.emplace(work[i].size(), i);
+  // Past the bound: a network of no nodes, whatever was built so far dropped.
+  auto too_dense = [this] {
+    order_.clear();
+    fill_ = 0;
+  };
   std::vector<std::uint8_t> gone(n, 0);
   std::vector<NodeId> seen(n, n);  // seen[x] == a: x is a neighbour of a (while a is scanned)
   order_.reserve(n);
@@ -31,6 +37,11 @@ SparseNetwork::SparseNetwork(const Network& net) {
     const auto [degree, v] = heap.top();
     heap.pop();
     if (gone[v] || degree != work[v].size()) continue;
+    // v's neighbours become a clique: past the bound at once if that alone would be.
+    if (degree * (degree - (degree > 0 ? 1 : 0)) / 2 > max_edges || edges.size() > max_edges) {
+      too_dense();
+      return;
+    }
     gone[v] = 1;
     order_.push_back(v);
     std::vector<NodeId> around = std::move(work[v]);
@@ -48,6 +59,10 @@ SparseNetwork::SparseNetwork(const Network& net) {
       }
     }
     for (NodeId a : around) heap.emplace(work[a].size(), a);
+  }
+  if (edges.size() > max_edges) {
+    too_dense();
+    return;
   }
   std::sort(edges.begin(), edges.end());
   adjacent_.resize(n);

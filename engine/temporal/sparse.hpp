@@ -31,7 +31,11 @@ class SparseNetwork {
   /// The chordal completion of `net`'s constraint graph by elimination, least degree first
   /// (ties by the lower node), with `net`'s labels on every edge (a fill edge's label is
   /// universal until propagation narrows it).
-  explicit SparseNetwork(const Network& net);
+  explicit SparseNetwork(const Network& net) : SparseNetwork(net, ~std::size_t{0}) {}
+  /// As above, unless the completion would hold more than `max_edges` edges: then the network
+  /// has no node (`size()` 0), and the elimination stopped as soon as that was certain, so that
+  /// finding a network too dense costs little more than reading it.
+  SparseNetwork(const Network& net, std::size_t max_edges);
 
   [[nodiscard]] std::size_t size() const { return adjacent_.size(); }
   [[nodiscard]] std::size_t edge_count() const { return ends_.size(); }

@@ -1,7 +1,8 @@
 // libFuzzer target for the temporal network readers (GQR's format and the named notation). Any
 // bytes must be read without crashing, hanging or leaking; every diagnostic must point inside
 // the file; a file read without errors must write back, in both formats, to text that reads
-// again to the same networks. See docs/fuzzing.md.
+// again to the same networks; and the consistency search must give every network it decides
+// the same verdict over every pair as over the chordal completion. See docs/fuzzing.md.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "aip/diag/diagnostic.hpp"
 #include "aip/temporal/io/network_file.hpp"
+#include "aip/temporal/search.hpp"
 
 namespace {
 
@@ -75,6 +77,20 @@ void round_trip(const temporal::NetworkFile& f, temporal::NetworkFormat format) 
   for (std::size_t n = 0; n < f.networks.size(); ++n) same(f.networks[n], again.networks[n], format == temporal::NetworkFormat::named, text);
 }
 
+// Full and partial propagation decide alike (docs/temporal.md, "Sparse networks"); a few thousand
+// search nodes each keep one input fast, and a network either leaves undecided is skipped.
+void same_verdicts(const temporal::NetworkFile& f, const std::string& text) {
+  for (const temporal::ParsedNetwork& p : f.networks) {
+    temporal::SearchLimits budget(4000);
+    budget.strategy.propagation = temporal::Propagation::full;
+    const temporal::Verdict full = temporal::decide_consistency(p.network, budget).verdict;
+    budget.strategy.propagation = temporal::Propagation::partial;
+    const temporal::Verdict partial = temporal::decide_consistency(p.network, budget).verdict;
+    if (full != temporal::Verdict::unknown && partial != temporal::Verdict::unknown && full != partial)
+      fail("full and partial propagation disagree", text);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -84,5 +100,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (diags.has_errors() || f.networks.empty()) return 0;
   round_trip(f, temporal::NetworkFormat::gqr);
   round_trip(f, temporal::NetworkFormat::named);
+  same_verdicts(f, text);
   return 0;
 }

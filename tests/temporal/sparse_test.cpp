@@ -107,6 +107,11 @@ TEST(SparseNetwork, TheCompletionIsChordalAndKeepsEveryConstraint) {
     ASSERT_EQ(g.edge_count(), constrained + g.fill_count());
     for (EdgeId e = 0; e < g.edge_count(); ++e) ASSERT_LT(g.ends(e).first, g.ends(e).second);
     filled += g.fill_count();
+    // A bound on the edges: the same completion up to it, none past it.
+    const SparseNetwork bounded(net, g.edge_count());
+    ASSERT_EQ(bounded.size(), n);
+    ASSERT_EQ(bounded.edge_count(), g.edge_count());
+    if (g.edge_count() > 0) ASSERT_EQ(SparseNetwork(net, g.edge_count() - 1).size(), 0U);
   }
   EXPECT_GT(filled, 100U);  // the sample needed completing
 }
