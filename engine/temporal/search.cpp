@@ -4,11 +4,13 @@
 #include "aip/temporal/search.hpp"
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <random>
 #include <type_traits>
 
+#include "aip/temporal/composition.hpp"
 #include "aip/temporal/detail/nogoods.hpp"
 #include "aip/temporal/sparse.hpp"
 #include "aip/temporal/subclass.hpp"
@@ -163,27 +165,31 @@ class Searcher {
       }
     }
   }
-  /// Fixes every label to one base relation. Precondition: all labels ORD-Horn and the network
-  /// path-consistent, so path consistency decides each step and one base always works.
-  std::optional<bool> fix_scenario()
-    requires dense
-  {
-    for (NodeId i = 0; i < n_; ++i) {
-      for (NodeId j = i + 1; j < n_; ++j) {
-        Relation label = net_.get(i, j);
-        if (label.is_base()) continue;
-        bool fixed = false;
-        for (Base b : label) {
-          if (!budget_.spend()) return std::nullopt;
-          ++stats_.nodes;
-          std::size_t mark = trail_.mark();
-          if (assign({i, j}, b)) {
-            fixed = true;
-            break;
-          }
-          trail_.undo_to(net_, mark);
+  /// Fixes every label (sparse: every edge's) to one base relation. Precondition: all labels
+  /// ORD-Horn and the network (partially) path-consistent, so propagation decides each step and
+  /// one base always works.
+  std::optional<bool> fix_scenario() {
+    auto fix = [&](Edge e) -> std::optional<bool> {
+      const Relation label = net_.get(e.first, e.second);
+      if (label.is_base()) return true;
+      for (Base b : label) {
+        if (!budget_.spend()) return std::nullopt;
+        ++stats_.nodes;
+        const std::size_t mark = trail_.mark();
+        if (assign(e, b)) return true;
+        trail_.undo_to(net_, mark);
+      }
+      return false;  // cannot happen on a path-consistent ORD-Horn network
+    };
+    if constexpr (dense) {
+      for (NodeId i = 0; i < n_; ++i) {
+        for (NodeId j = i + 1; j < n_; ++j) {
+          if (const std::optional<bool> r = fix({i, j}); !r || !*r) return r;
         }
-        if (!fixed) return false;  // cannot happen on a path-consistent ORD-Horn network
+      }
+    } else {
+      for (EdgeId e = 0; e < net_.edge_count(); ++e) {
+        if (const std::optional<bool> r = fix(net_.ends(e)); !r || !*r) return r;
       }
     }
     return true;
@@ -461,18 +467,96 @@ SearchResult search(Network net, std::span<const Edge> changed, bool want_scenar
 
 namespace {
 
+// How the endpoints of x and y compare under each base relation x b y: -1, 0 or 1 for x1 : y1,
+// x1 : y2, x2 : y1 and x2 : y2 (read off one placement that realises it).
+struct Endpoints {
+  std::array<std::array<int, 4>, base_count> order{};
+  Endpoints() {
+    auto cmp = [](int a, int b) { return a < b ? -1 : (a == b ? 0 : 1); };
+    for (int x1 = 0; x1 < 4; ++x1)
+      for (int x2 = x1 + 1; x2 < 4; ++x2)
+        for (int y1 = 0; y1 < 4; ++y1)
+          for (int y2 = y1 + 1; y2 < 4; ++y2)
+            order[static_cast<std::size_t>(relate(x1, x2, y1, y2))] = {cmp(x1, y1), cmp(x1, y2), cmp(x2, y1), cmp(x2, y2)};
+  }
+};
+
+// A scenario of the whole network from a consistent sparse one whose every edge is one base
+// relation: the edges' endpoint orders (and each interval's start before its end) as a graph of
+// points, equal points merged, ranked by a topological order, and every pair related by the
+// ranks. Pairs that are not edges are universal in the input, so any base is theirs. nullopt if
+// the points have a cycle (the edges were not consistent, which the search rules out).
+std::optional<Network> realise(const SparseNetwork& fixed, const Network& input) {
+  static const Endpoints endpoints;
+  const auto n = static_cast<NodeId>(fixed.size());
+  std::vector<NodeId> root(2 * std::size_t{n});  // union-find over points 2i (start), 2i + 1 (end)
+  for (NodeId p = 0; p < root.size(); ++p) root[p] = p;
+  auto find = [&](NodeId p) {
+    while (root[p] != p) p = root[p] = root[root[p]];
+    return p;
+  };
+  std::vector<std::pair<NodeId, NodeId>> before;  // p < q
+  for (NodeId i = 0; i < n; ++i) before.emplace_back(2 * i, 2 * i + 1);
+  for (EdgeId e = 0; e < fixed.edge_count(); ++e) {
+    const auto [i, j] = fixed.ends(e);
+    const std::array<int, 4>& o = endpoints.order[static_cast<std::size_t>(fixed.label(e).first())];
+    const NodeId x[2] = {2 * i, 2 * i + 1}, y[2] = {2 * j, 2 * j + 1};
+    for (int k = 0; k < 4; ++k) {
+      const NodeId p = x[k / 2], q = y[k % 2];
+      if (o[static_cast<std::size_t>(k)] == 0) root[find(p)] = find(q);
+      else if (o[static_cast<std::size_t>(k)] < 0) before.emplace_back(p, q);
+      else before.emplace_back(q, p);
+    }
+  }
+  std::vector<std::vector<NodeId>> after(root.size());
+  std::vector<std::uint32_t> preceding(root.size(), 0);
+  for (auto [p, q] : before) {
+    p = find(p), q = find(q);
+    if (p == q) return std::nullopt;
+    after[p].push_back(q);
+    ++preceding[q];
+  }
+  std::vector<std::uint32_t> rank(root.size(), 0);
+  std::vector<NodeId> ready;
+  for (NodeId p = 0; p < root.size(); ++p)
+    if (find(p) == p && preceding[p] == 0) ready.push_back(p);
+  std::uint32_t placed = 0, classes = 0;
+  for (NodeId p = 0; p < root.size(); ++p) classes += find(p) == p ? 1 : 0;
+  while (!ready.empty()) {
+    const NodeId p = ready.back();
+    ready.pop_back();
+    rank[p] = placed++;
+    for (NodeId q : after[p])
+      if (--preceding[q] == 0) ready.push_back(q);
+  }
+  if (placed != classes) return std::nullopt;
+  Network out = input;
+  auto at = [&](NodeId point) { return static_cast<int>(rank[find(point)]); };
+  for (NodeId i = 0; i < n; ++i) {
+    for (NodeId j = i + 1; j < n; ++j) out.set(i, j, relate(at(2 * i), at(2 * i + 1), at(2 * j), at(2 * j + 1)));
+  }
+  return out;
+}
+
 // Decides consistency over the chordal completion: the searcher splits only its edges' labels,
-// and partial path consistency decides once all of them are ORD-Horn (docs/temporal.md).
-SearchResult sparse_search(const Network& net, SparseNetwork sparse, SearchBudget& budget) {
+// and partial path consistency decides once all of them are ORD-Horn (docs/temporal.md). For a
+// scenario, each edge is then fixed to a base relation (partial path consistency still decides
+// after each) and the rest read off a placement of the endpoints (`realise`).
+std::optional<SearchResult> sparse_search(const Network& net, SparseNetwork sparse, bool want_scenario, SearchBudget& budget) {
   SearchResult result;
   Searcher<SparseNetwork, PartialPathConsistency> searcher(sparse, budget, result.stats);
+  std::optional<Network> scenario;
   auto finish = [&](Verdict v) {
     result.verdict = v;
     result.stats.pc = searcher.pc().stats();
-    result.network = net;
-    if (v == Verdict::consistent) sparse.narrow(result.network);
+    if (scenario) {
+      result.network = std::move(*scenario);
+    } else {
+      result.network = net;
+      if (v == Verdict::consistent) sparse.narrow(result.network);
+    }
     if (v == Verdict::unknown) result.limit_reached = budget.exhausted();
-    return std::move(result);
+    return std::optional<SearchResult>(std::move(result));
   };
   if (const PcOutcome pc = searcher.pc().enforce(sparse); !pc.consistent) {
     if (pc.stopped) budget.stopped();
@@ -480,13 +564,28 @@ SearchResult sparse_search(const Network& net, SparseNetwork sparse, SearchBudge
   }
   std::optional<bool> ok = searcher.refine_to_ord_horn();
   if (!ok) return finish(Verdict::unknown);
-  return finish(*ok ? Verdict::consistent : Verdict::inconsistent);
+  if (!*ok) return finish(Verdict::inconsistent);
+  if (want_scenario) {
+    ok = searcher.fix_scenario();
+    if (!ok) return finish(Verdict::unknown);
+    if (!*ok) return finish(Verdict::inconsistent);
+    if (budget.stop().due()) {  // the placement relates every pair: not past the deadline
+      budget.stopped();
+      return finish(Verdict::unknown);
+    }
+    scenario = realise(sparse, net);
+    // Partial path consistency decides ORD-Horn networks over a chordal graph, so the edges
+    // fixed are consistent and their endpoints have no cycle.
+    assert(scenario && "a consistent sparse scenario whose endpoints cannot be placed");
+    if (!scenario) return std::nullopt;
+  }
+  return finish(Verdict::consistent);
 }
 
 SearchResult run(const Network& net, const SearchLimits& limits, bool want_scenario) {
   SearchBudget budget(limits);
   const Propagation how = limits.strategy.propagation;
-  if (!want_scenario && how != Propagation::full && (how == Propagation::partial || net.size() >= 64)) {
+  if (how != Propagation::full && (how == Propagation::partial || net.size() >= 64)) {
     if (budget.stop().due()) {
       budget.stopped();
       SearchResult result;
@@ -496,7 +595,9 @@ SearchResult run(const Network& net, const SearchLimits& limits, bool want_scena
     }
     const std::size_t pairs = net.size() * (net.size() - 1) / 2;
     SparseNetwork sparse(net, how == Propagation::partial ? ~std::size_t{0} : pairs / 5);
-    if (sparse.size() == net.size()) return sparse_search(net, std::move(sparse), budget);
+    if (sparse.size() == net.size()) {
+      if (std::optional<SearchResult> r = sparse_search(net, std::move(sparse), want_scenario, budget)) return std::move(*r);
+    }
   }
   std::vector<Edge> all;
   for (NodeId i = 0; i < net.size(); ++i)

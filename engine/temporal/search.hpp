@@ -20,11 +20,13 @@ enum class Restarts : std::uint8_t { none, geometric, luby };
 
 [[nodiscard]] std::string_view to_string(Restarts r);
 
-/// What the search for a verdict propagates over: every pair of the network (path consistency),
+/// What the consistency search propagates over: every pair of the network (path consistency),
 /// or the edges of the chordal completion of its constraint graph (partial path consistency,
 /// sparse.hpp); `automatic` takes the partial form for networks of at least 64 nodes whose
 /// completion holds at most a fifth of the pairs, where it is the faster (docs/performance.md).
-/// Every form gives the same verdict; scenarios and minimal networks always use the full form.
+/// Every form gives the same verdict; a scenario found partially is another scenario than the
+/// full form's, as good. Minimal networks (unique, whatever the form) and find_scenario_from
+/// always use the full form.
 enum class Propagation : std::uint8_t { automatic, full, partial };
 
 [[nodiscard]] std::string_view to_string(Propagation p);
@@ -39,7 +41,7 @@ struct SearchStrategy {
   /// restart gets the same answer as without restarts); a given seed gives the same search.
   std::uint64_t seed = 1;
   bool nogoods = true;  ///< record nogoods at each restart and propagate them afterwards
-  Propagation propagation = Propagation::automatic;  ///< for deciding consistency (not for scenarios)
+  Propagation propagation = Propagation::automatic;  ///< decide_consistency and find_scenario
 };
 
 /// Bounds on a search. A search that reaches one answers `unknown`, never a guess. The

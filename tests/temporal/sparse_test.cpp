@@ -219,6 +219,14 @@ TEST(PartialPathConsistency, ATrailUndoesItsChanges) {
   }
 }
 
+// A scenario within `input` that is consistent: for a network of base relations, path
+// consistency decides.
+bool is_solution(const Network& scenario, const Network& input) {
+  Network closed = scenario;
+  return scenario.is_scenario() && brute::refines(scenario, input) && enforce_path_consistency(closed).consistent &&
+         brute::same_labels(closed, scenario);
+}
+
 SearchLimits partial(Restarts r = Restarts::geometric, std::uint64_t cutoff = 25) {
   SearchLimits l;
   l.strategy.propagation = Propagation::partial;
@@ -241,6 +249,9 @@ TEST(PartialSearch, AgreesWithBruteForce) {
       ASSERT_NE(d.verdict, Verdict::unknown);
       ASSERT_EQ(d.verdict == Verdict::consistent, truth);
       if (truth) ASSERT_TRUE(brute::refines(d.network, sample[k]));
+      const SearchResult s = find_scenario(sample[k], partial(r, 1));
+      ASSERT_EQ(s.verdict == Verdict::consistent, truth);
+      if (truth) ASSERT_TRUE(is_solution(s.network, sample[k]));
     }
   }
   EXPECT_GT(consistent, 40);
@@ -269,18 +280,47 @@ TEST(PartialSearch, AgreesWithTheFullSearch) {
       }
       ASSERT_EQ(decide_consistency(part.network).verdict, Verdict::consistent);
     }
+    const SearchResult s = find_scenario(net, partial());
+    ASSERT_EQ(s.verdict, full.verdict);
+    if (s.verdict == Verdict::consistent) ASSERT_TRUE(is_solution(s.network, net));
   }
   EXPECT_GT(consistent, 5);
   EXPECT_LT(consistent, 35);
 }
 
-TEST(PartialSearch, ScenariosAreFoundByTheFullSearch) {
-  Network net(3);
-  net.set(0, 1, Relation(Base::before) | Base::after);
-  net.set(1, 2, Relation(Base::before) | Base::after);
-  const SearchResult s = find_scenario(net, partial());
-  ASSERT_EQ(s.verdict, Verdict::consistent);
-  EXPECT_TRUE(s.network.is_scenario());
+// Large and sparse, as `automatic` takes it: the scenario is read off a placement of the
+// endpoints, and is one.
+TEST(PartialSearch, ScenariosOfLargeSparseNetworks) {
+  std::mt19937 rng(31);
+  int consistent = 0;
+  for (int k = 0; k < 20; ++k) {
+    const std::size_t n = 64 + 8 * static_cast<std::size_t>(k);
+    const Network net = brute::random_network(rng, n, 2.5 / static_cast<double>(n - 1), 0.5);
+    ASSERT_LE(SparseNetwork(net).edge_count() * 5, n * (n - 1) / 2);
+    const SearchResult automatic = find_scenario(net);
+    const SearchResult full = find_scenario(net, [] {
+      SearchLimits l;
+      l.strategy.propagation = Propagation::full;
+      return l;
+    }());
+    SCOPED_TRACE("case " + std::to_string(k));
+    ASSERT_NE(full.verdict, Verdict::unknown);
+    ASSERT_EQ(automatic.verdict, full.verdict);
+    if (full.verdict == Verdict::consistent) ASSERT_TRUE(is_solution(automatic.network, net));
+    consistent += full.verdict == Verdict::consistent ? 1 : 0;
+  }
+  EXPECT_GT(consistent, 10);
+}
+
+// A network of a cycle of strict orders refutes any placement, however it is propagated.
+TEST(PartialSearch, ACycleOfBeforesHasNoScenario) {
+  Network net(80);
+  for (NodeId i = 0; i < 80; ++i) net.set(i, (i + 1) % 80, Relation(Base::before) | Base::meets);
+  EXPECT_EQ(find_scenario(net).verdict, Verdict::inconsistent);
+  EXPECT_EQ(decide_consistency(net).verdict, Verdict::inconsistent);
+}
+
+TEST(PartialSearch, NamesOfThePropagations) {
   EXPECT_EQ(to_string(Propagation::partial), "partial");
   EXPECT_EQ(to_string(Propagation::full), "full");
   EXPECT_EQ(to_string(Propagation::automatic), "automatic");

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
                                     : p == "partial" ? aip::temporal::Propagation::partial
                                                      : aip::temporal::Propagation::automatic;
          },
-         "what deciding temporal consistency propagates over: full (every pair), partial (the chordal completion "
+         "what the temporal consistency search propagates over: full (every pair), partial (the chordal completion "
          "of the constraint graph) or auto (partial for large sparse networks; the default)")
       ->check(CLI::IsMember({"auto", "full", "partial"}));
   count("--max-input-bytes", o.max_input_bytes, 1, std::numeric_limits<std::uint32_t>::max(),
