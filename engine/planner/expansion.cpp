@@ -529,7 +529,9 @@ class Expander {
           // and a hierarchy of thousands of leaves costs one scan a condition, not one a leaf.
           std::optional<Term> given;
           for (std::size_t p = out_.nodes.size(); p-- > 0 && !given;) {
-            if (p == c || !out_.nodes[p].primitive || !within(rel(p, c), ends_before_start)) continue;
+            // Read along c's row (the converse), not down its column: a scan of thousands of
+            // leaves is then one cache line per 32 of them.
+            if (p == c || !out_.nodes[p].primitive || !within(rel(c, p), ends_before_start.converse())) continue;
             for (const Effect& e : out_.nodes[p].effects) {
               if (!same_resolved(e.fluent, f, find) || !last_writer(p, c, f, find)) continue;
               given = find(e.value);
@@ -571,7 +573,8 @@ class Expander {
       if (w == p || w == c || !out_.nodes[w].primitive) continue;
       for (const Effect& x : out_.nodes[w].effects) {
         if (!may_alias(x.fluent, f, find)) continue;
-        if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), ends_no_earlier)) return false;
+        // Rows p and c, read through the converse (as in merge_recipe_values).
+        if (!within(rel(p, w), ends_before_end.converse()) && !within(rel(c, w), ends_no_earlier.converse())) return false;
       }
     }
     return true;
@@ -660,7 +663,7 @@ Abstraction abstract(const Domain& d, const Expansion& e) {
   auto established = [&](int c, const Literal& l) {
     if (l.binding) return false;
     for (int p : leaves) {
-      if (p == c || !within(rel(p, c), ends_before_start)) continue;
+      if (p == c || !within(rel(c, p), ends_before_start.converse())) continue;  // along c's row
       const auto& effects = node(p).effects;
       for (std::size_t k = 0; k < effects.size(); ++k) {
         if (!establishes(d, effects[k], l)) continue;
@@ -670,7 +673,7 @@ Abstraction abstract(const Domain& d, const Expansion& e) {
           for (const Effect& x : node(w).effects) {
             if (!may_alias(x.fluent, l.fluent)) continue;
             const Relation until = node(c).primitive ? ends_no_earlier : ends_after_start;
-            if (!within(rel(w, p), ends_before_end) && !within(rel(w, c), until)) safe = false;
+            if (!within(rel(p, w), ends_before_end.converse()) && !within(rel(c, w), until.converse())) safe = false;
           }
         }
         if (safe) {

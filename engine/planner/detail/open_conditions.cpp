@@ -267,7 +267,9 @@ bool Flaws::fact_gives(const Fluent& f, ConstId v, const Literal& l) const {
 }
 
 bool Flaws::can_precede(int p, const Open& o) const {
-  if (p == o.step || (plan_.rel(p, o.step) & ends_before_start).is_empty()) return false;
+  // Along o.step's row, through the converse: the writers of one condition are many steps, and
+  // a column of the network is a cache miss a step.
+  if (p == o.step || (plan_.rel(o.step, p) & ends_before_start.converse()).is_empty()) return false;
   return std::all_of(o.after.begin(), o.after.end(),
                      [&](int t) { return t != p && !(plan_.rel(t, p) & ends_before_end).is_empty(); });
 }
