@@ -2,6 +2,7 @@
 #include "aip/temporal/network.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 namespace aip::temporal {
 
@@ -54,6 +55,15 @@ std::optional<NodeId> Network::find(std::string_view name) const {
   auto it = by_name_.find(std::string(name));
   if (it == by_name_.end()) return std::nullopt;
   return it->second;
+}
+
+void Network::copy_block(const Network& from, NodeId at) {
+  const std::size_t k = from.size();
+  assert(at + k <= size());
+  for (std::size_t a = 0; a < k; ++a) {
+    std::copy_n(from.rel_.begin() + static_cast<std::ptrdiff_t>(a * from.stride_), k,
+                rel_.begin() + static_cast<std::ptrdiff_t>((at + a) * stride_ + at));
+  }
 }
 
 void Network::truncate(std::size_t n) {

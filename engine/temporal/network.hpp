@@ -64,6 +64,11 @@ class Network {
     return true;
   }
 
+  /// Sets the labels among the nodes at, at + 1, …, at + from.size() - 1 to those among
+  /// from's nodes 0, 1, … (a row at a time: a whole network placed into a larger one).
+  /// Precondition: at + from.size() <= size().
+  void copy_block(const Network& from, NodeId at);
+
   /// Removes the nodes from `n` on (the newest ones), as if they had never been added.
   void truncate(std::size_t n);
 

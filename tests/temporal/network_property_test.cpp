@@ -68,6 +68,27 @@ TEST(Network, CopiesKeepEveryLabelWhateverTheRoomTheOriginalHad) {
   }
 }
 
+// A network placed into a larger one: its labels inside the block (both directions), every
+// other label as it was.
+TEST(Network, CopyBlockPlacesANetworkAmongOthers) {
+  std::mt19937 rng(12);
+  for (int k = 0; k < 30; ++k) {
+    Network big = brute::random_network(rng, 6 + k % 9, 0.5, 0.5);
+    big.reserve(big.size() + 5 * (k % 2));
+    const Network small = brute::random_network(rng, 1 + k % 5, 0.7, 0.5);
+    if (small.size() > big.size()) continue;
+    const auto at = static_cast<NodeId>(k % (big.size() - small.size() + 1));
+    const Network before = big;
+    big.copy_block(small, at);
+    for (NodeId i = 0; i < big.size(); ++i) {
+      for (NodeId j = 0; j < big.size(); ++j) {
+        const bool inside = i >= at && j >= at && i < at + small.size() && j < at + small.size();
+        ASSERT_EQ(big.get(i, j), inside ? small.get(i - at, j - at) : before.get(i, j)) << k << ": " << i << " " << j;
+      }
+    }
+  }
+}
+
 // --- the brute force itself ------------------------------------------------------------------------
 
 TEST(BruteForce, CountsEveryScenarioOfUniversalNetworks) {

@@ -111,11 +111,8 @@ int PartialPlan::add_expansion(const Expansion& e, int reason, std::size_t max_s
     const auto sa = static_cast<temporal::NodeId>(first + static_cast<int>(a));
     constrain(init_step, static_cast<int>(sa), ends_before_start, changed);
     constrain(static_cast<int>(sa), goal_step, ends_before_start, changed);
-    for (std::size_t b = a + 1; b < e.nodes.size(); ++b) {
-      net_.set(sa, static_cast<temporal::NodeId>(first + static_cast<int>(b)),
-               e.network.get(static_cast<temporal::NodeId>(a), static_cast<temporal::NodeId>(b)));
-    }
   }
+  net_.copy_block(e.network, static_cast<temporal::NodeId>(first));
   for (std::size_t a = 0; a < e.nodes.size(); ++a) {
     const int s = first + static_cast<int>(a);
     for (const Literal& l : steps_[static_cast<std::size_t>(s)].preconditions) add_open(s, l, true);
