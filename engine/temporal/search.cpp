@@ -1,6 +1,7 @@
 // Backtracking search for a consistent scenario. Each search node picks a label outside ORD-Horn,
 // splits it and propagates; once every label is ORD-Horn, path consistency has decided
-// consistency, and a scenario is read off by fixing labels one base at a time.
+// consistency, and a scenario is read off by fixing labels one base at a time. Large sparse
+// networks are searched over the chordal completion of their constraint graph instead.
 #include "aip/temporal/search.hpp"
 
 #include <array>
@@ -95,6 +96,15 @@ namespace {
 using detail::Decision;
 using detail::Nogoods;
 
+// Where the search keeps what it knows of a pair: by index i·n + j over every pair of a dense
+// network, by edge over a sparse one's completion (whose other pairs are never variables).
+std::size_t slot_count(const Network& net) { return net.size() * net.size(); }
+std::size_t slot_count(const SparseNetwork& net) { return net.edge_count(); }
+std::size_t slot_of(const Network& net, Edge e) {
+  return e.first < e.second ? std::size_t{e.first} * net.size() + e.second : std::size_t{e.second} * net.size() + e.first;
+}
+std::size_t slot_of(const SparseNetwork& net, Edge e) { return *net.edge(e.first, e.second); }
+
 // The search proper. Variables are the pairs whose label is outside ORD-Horn. Each decision
 // takes one such pair and branches two ways (Nebel 1997's splitting, in the binary form of
 // GQR): first the largest ORD-Horn part of its label, then the rest of the label, which may
@@ -107,15 +117,9 @@ using detail::Nogoods;
 // domain sizes, as in GQR. The search so learns where the network is over-constrained and
 // turns there first; on the hard A(n, d, 6.5) networks that cuts the nodes by an order of
 // magnitude against choosing by label alone.
-// Dense (Network, PathConsistency: every pair a variable) or sparse (SparseNetwork,
-// PartialPathConsistency: the chordal graph's edges only; no scenarios).
-std::size_t slot_count(const Network& net) { return net.size() * net.size(); }
-std::size_t slot_count(const SparseNetwork& net) { return net.edge_count(); }
-std::size_t slot_of(const Network& net, Edge e) {
-  return e.first < e.second ? std::size_t{e.first} * net.size() + e.second : std::size_t{e.second} * net.size() + e.first;
-}
-std::size_t slot_of(const SparseNetwork& net, Edge e) { return *net.edge(e.first, e.second); }
-
+//
+// Over a dense network (Network, PathConsistency) or over the chordal completion of a sparse
+// one (SparseNetwork, PartialPathConsistency), whose variables are only its edges.
 template <typename Net, typename Pc>
 class Searcher {
   static constexpr bool dense = std::is_same_v<Net, Network>;

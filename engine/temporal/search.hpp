@@ -1,5 +1,6 @@
 // Deciding consistency of Allen networks: backtracking over ORD-Horn splits with path
-// consistency as forward checking (Nebel 1997), bounded by search nodes and time.
+// consistency (full, or partial over a chordal completion) as forward checking (Nebel 1997),
+// bounded by search nodes and time.
 #pragma once
 
 #include <atomic>
