@@ -86,13 +86,20 @@ HierarchyOutcome close_hierarchy(Network& net, std::span<const int> parent, cons
   // separates x from y; otherwise x lies below a sibling of y, and x's parent separates them.
   // Either way both labels composed are of pairs met earlier in this order (larger node first,
   // then smaller), and compositions of nonempty labels are nonempty.
+  // Each label is computed as its converse, R(y,x) = R(y,via) ∘ R(via,x), so that the pass
+  // reads along rows: R(p,x) from p's row, R(y,q) from y's own (q = up(x) < x, filled already
+  // or in a clique), and a node's label to its parent from one array; a column read a pair
+  // was a cache miss each at thousands of nodes.
   const CompositionTable& table = composition_table();
+  std::vector<Relation> from_parent(n);  // R(up(x), x)
+  for (NodeId x = 1; x < n; ++x) from_parent[x] = net.get(up(x), x);
   for (NodeId y = 1; y < n; ++y) {
     const NodeId p = up(y);
+    const CompositionTable::Left through_p = table.left(net.get(y, p));
     for (NodeId x = 0; x < y; ++x) {
       if (x == p || (x > 0 && up(x) == p)) continue;
-      const NodeId via = ancestor(p, x) ? up(x) : p;
-      net.set(x, y, table.compose(net.get(x, via), net.get(via, y)));
+      const Relation r = ancestor(p, x) ? table.compose(net.get(y, up(x)), from_parent[x]) : through_p(net.get(p, x));
+      net.set(y, x, r);
     }
     if (stopped(y)) return HierarchyOutcome::stopped;
   }
