@@ -20,32 +20,12 @@ using temporal::Base;
 using temporal::NodeId;
 using temporal::Relation;
 
-// For each base relation, one placement of the endpoints x1 < x2, y1 < y2 on 0..3 realising it.
-const std::array<std::array<int, 4>, temporal::base_count>& placements() {
-  static const auto table = [] {
-    std::array<std::array<int, 4>, temporal::base_count> t{};
-    std::array<bool, temporal::base_count> seen{};
-    for (int x1 = 0; x1 < 4; ++x1) {
-      for (int x2 = x1 + 1; x2 < 4; ++x2) {
-        for (int y1 = 0; y1 < 4; ++y1) {
-          for (int y2 = y1 + 1; y2 < 4; ++y2) {
-            auto b = static_cast<std::size_t>(temporal::relate(x1, x2, y1, y2));
-            if (!seen[b]) t[b] = {x1, x2, y1, y2}, seen[b] = true;
-          }
-        }
-      }
-    }
-    return t;
-  }();
-  return table;
-}
-
 // The order of two endpoints of an atomic network (point 2i is the start of interval i, 2i + 1
 // its end): negative, zero (they coincide) or positive, as the pair's base relation places them.
 int compare_points(const temporal::Network& scenario, std::uint32_t p, std::uint32_t q) {
   const std::uint32_t i = p / 2, j = q / 2;
   if (i == j) return p == q ? 0 : (p < q ? -1 : 1);
-  const auto& at = placements()[static_cast<std::size_t>(scenario.get(i, j).first())];
+  const auto& at = temporal::base_placements[static_cast<std::size_t>(scenario.get(i, j).first())];
   const int a = at[p % 2], c = at[2 + q % 2];
   return a < c ? -1 : (a > c ? 1 : 0);
 }
@@ -105,7 +85,7 @@ const std::vector<PointMasks>& point_masks() {
     std::vector<PointMasks> t(std::size_t{1} << temporal::base_count);
     auto order = [](int a, int c) { return static_cast<std::uint8_t>(a < c ? 1 : (a == c ? 2 : 4)); };
     auto orders = [&](std::size_t b) {
-      const auto& at = placements()[b];
+      const auto& at = temporal::base_placements[b];
       return std::array<std::uint8_t, 4>{order(at[0], at[2]), order(at[0], at[3]), order(at[1], at[2]), order(at[1], at[3])};
     };
     for (std::size_t bits = 1; bits < t.size(); ++bits) {

@@ -37,6 +37,24 @@ template <typename Pred>
   return r;
 }
 
+/// For each base relation (indexed by Base), one placement {x1, x2, y1, y2} of the endpoints
+/// on 0…3 that realises it: the order of any two endpoints of a pair the relation fixes.
+inline constexpr std::array<std::array<int, 4>, base_count> base_placements = [] {
+  std::array<std::array<int, 4>, base_count> t{};
+  std::array<bool, base_count> seen{};
+  for (int x1 = 0; x1 < 4; ++x1) {
+    for (int x2 = x1 + 1; x2 < 4; ++x2) {
+      for (int y1 = 0; y1 < 4; ++y1) {
+        for (int y2 = y1 + 1; y2 < 4; ++y2) {
+          const auto b = static_cast<std::size_t>(relate(x1, x2, y1, y2));
+          if (!seen[b]) t[b] = {x1, x2, y1, y2}, seen[b] = true;
+        }
+      }
+    }
+  }
+  return t;
+}();
+
 /// Composition tables. `base[a][b]` holds every c such that x a y and y b z allow x c z; it is
 /// computed once by enumerating all placements of three intervals on six points (enough to realise
 /// every endpoint ordering of three intervals). Set composition splits each 13-bit set into its

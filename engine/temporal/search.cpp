@@ -471,27 +471,12 @@ SearchResult search(Network net, std::span<const Edge> changed, bool want_scenar
 
 namespace {
 
-// How the endpoints of x and y compare under each base relation x b y: -1, 0 or 1 for x1 : y1,
-// x1 : y2, x2 : y1 and x2 : y2 (read off one placement that realises it).
-struct Endpoints {
-  std::array<std::array<int, 4>, base_count> order{};
-  Endpoints() {
-    auto cmp = [](int a, int b) { return a < b ? -1 : (a == b ? 0 : 1); };
-    for (int x1 = 0; x1 < 4; ++x1)
-      for (int x2 = x1 + 1; x2 < 4; ++x2)
-        for (int y1 = 0; y1 < 4; ++y1)
-          for (int y2 = y1 + 1; y2 < 4; ++y2)
-            order[static_cast<std::size_t>(relate(x1, x2, y1, y2))] = {cmp(x1, y1), cmp(x1, y2), cmp(x2, y1), cmp(x2, y2)};
-  }
-};
-
 // A scenario of the whole network from a consistent sparse one whose every edge is one base
 // relation: the edges' endpoint orders (and each interval's start before its end) as a graph of
 // points, equal points merged, ranked by a topological order, and every pair related by the
 // ranks. Pairs that are not edges are universal in the input, so any base is theirs. nullopt if
 // the points have a cycle (the edges were not consistent, which the search rules out).
 std::optional<Network> realise(const SparseNetwork& fixed, const Network& input) {
-  static const Endpoints endpoints;
   const auto n = static_cast<NodeId>(fixed.size());
   std::vector<NodeId> root(2 * std::size_t{n});  // union-find over points 2i (start), 2i + 1 (end)
   for (NodeId p = 0; p < root.size(); ++p) root[p] = p;
@@ -503,13 +488,15 @@ std::optional<Network> realise(const SparseNetwork& fixed, const Network& input)
   for (NodeId i = 0; i < n; ++i) before.emplace_back(2 * i, 2 * i + 1);
   for (EdgeId e = 0; e < fixed.edge_count(); ++e) {
     const auto [i, j] = fixed.ends(e);
-    const std::array<int, 4>& o = endpoints.order[static_cast<std::size_t>(fixed.label(e).first())];
-    const NodeId x[2] = {2 * i, 2 * i + 1}, y[2] = {2 * j, 2 * j + 1};
-    for (int k = 0; k < 4; ++k) {
-      const NodeId p = x[k / 2], q = y[k % 2];
-      if (o[static_cast<std::size_t>(k)] == 0) root[find(p)] = find(q);
-      else if (o[static_cast<std::size_t>(k)] < 0) before.emplace_back(p, q);
-      else before.emplace_back(q, p);
+    const std::array<int, 4>& at = base_placements[static_cast<std::size_t>(fixed.label(e).first())];
+    for (NodeId a = 0; a < 2; ++a) {
+      for (NodeId b = 0; b < 2; ++b) {
+        const NodeId p = 2 * i + a, q = 2 * j + b;
+        const int x = at[a], y = at[2 + b];
+        if (x == y) root[find(p)] = find(q);
+        else if (x < y) before.emplace_back(p, q);
+        else before.emplace_back(q, p);
+      }
     }
   }
   std::vector<std::vector<NodeId>> after(root.size());
