@@ -69,14 +69,6 @@ std::chrono::milliseconds Stop::remaining() const {
   return std::max(left, std::chrono::milliseconds{1});
 }
 
-void Trail::undo_to(Network& net, std::size_t mark) {
-  while (entries_.size() > mark) {
-    const Entry& e = entries_.back();
-    net.set(e.i, e.j, e.old);
-    entries_.pop_back();
-  }
-}
-
 void PathConsistency::reset(std::size_t n) {
   // Growing the flags keeps them (the plan's network grows by an expansion at a time: zeroing
   // n² bytes at each took 100 MB a time at 10 000 steps).

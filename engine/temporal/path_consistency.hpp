@@ -17,8 +17,6 @@ namespace aip::temporal {
 
 using Edge = std::pair<NodeId, NodeId>;
 
-class SparseNetwork;
-
 /// Old labels of changed pairs, in change order; undoing restores them newest first.
 class Trail {
  public:
@@ -31,9 +29,16 @@ class Trail {
   /// Every recorded change, oldest first: those from a mark on came after it.
   [[nodiscard]] std::span<const Entry> entries() const { return entries_; }
   [[nodiscard]] std::size_t mark() const { return entries_.size(); }
-  /// Restores every label changed since `mark` and forgets those entries.
-  void undo_to(Network& net, std::size_t mark);
-  void undo_to(SparseNetwork& net, std::size_t mark);
+  /// Restores every label changed since `mark` and forgets those entries. `Net` is Network or
+  /// SparseNetwork (whose recorded pairs are edges).
+  template <typename Net>
+  void undo_to(Net& net, std::size_t mark) {
+    while (entries_.size() > mark) {
+      const Entry& e = entries_.back();
+      net.set(e.i, e.j, e.old);
+      entries_.pop_back();
+    }
+  }
   /// Forgets every entry: the current labels become the base line.
   void forget() { entries_.clear(); }
 

@@ -199,6 +199,14 @@ class Searcher {
     return true;
   }
 
+  /// After the first propagation: refines to ORD-Horn and, if asked, fixes a scenario.
+  Verdict solve(bool want_scenario) {
+    std::optional<bool> ok = refine_to_ord_horn();
+    if (ok && *ok && want_scenario) ok = fix_scenario();
+    if (!ok) return Verdict::unknown;
+    return *ok ? Verdict::consistent : Verdict::inconsistent;
+  }
+
   Pc& pc() { return pc_; }
 
  private:
@@ -417,6 +425,17 @@ class Searcher {
   std::size_t root_ = 0;  // the trail's mark where the runs start
 };
 
+// The answer of a search whose deadline came before it started (a network of thousands of nodes
+// is not copied, nor its completion built, past it).
+SearchResult stopped_before_start(Network net, SearchBudget& budget) {
+  budget.stopped();
+  SearchResult result;
+  result.verdict = Verdict::unknown;
+  result.limit_reached = budget.exhausted();
+  result.network = std::move(net);
+  return result;
+}
+
 }  // namespace
 
 namespace detail {
@@ -433,16 +452,8 @@ std::uint64_t luby(std::uint64_t i) {
 }
 
 SearchResult search(Network net, std::span<const Edge> changed, bool want_scenario, SearchBudget& budget) {
+  if (budget.stop().due()) return stopped_before_start(std::move(net), budget);  // the copy below is of the whole network
   SearchResult result;
-  // The copy below is of the whole network (tens of MB at thousands of nodes): not past the
-  // deadline.
-  if (budget.stop().due()) {
-    budget.stopped();
-    result.verdict = Verdict::unknown;
-    result.limit_reached = budget.exhausted();
-    result.network = std::move(net);
-    return result;
-  }
   Network input = net;
   Searcher<Network, PathConsistency> searcher(net, budget, result.stats);
   auto finish = [&](Verdict v) {
@@ -456,15 +467,7 @@ SearchResult search(Network net, std::span<const Edge> changed, bool want_scenar
     if (pc.stopped) budget.stopped();
     return finish(pc.stopped ? Verdict::unknown : Verdict::inconsistent);
   }
-  std::optional<bool> ok = searcher.refine_to_ord_horn();
-  if (!ok) return finish(Verdict::unknown);
-  if (!*ok) return finish(Verdict::inconsistent);
-  if (want_scenario) {
-    ok = searcher.fix_scenario();
-    if (!ok) return finish(Verdict::unknown);
-    if (!*ok) return finish(Verdict::inconsistent);
-  }
-  return finish(Verdict::consistent);
+  return finish(searcher.solve(want_scenario));
 }
 
 }  // namespace detail
@@ -553,23 +556,17 @@ std::optional<SearchResult> sparse_search(const Network& net, SparseNetwork spar
     if (pc.stopped) budget.stopped();
     return finish(pc.stopped ? Verdict::unknown : Verdict::inconsistent);
   }
-  std::optional<bool> ok = searcher.refine_to_ord_horn();
-  if (!ok) return finish(Verdict::unknown);
-  if (!*ok) return finish(Verdict::inconsistent);
-  if (want_scenario) {
-    ok = searcher.fix_scenario();
-    if (!ok) return finish(Verdict::unknown);
-    if (!*ok) return finish(Verdict::inconsistent);
-    if (budget.stop().due()) {  // the placement relates every pair: not past the deadline
-      budget.stopped();
-      return finish(Verdict::unknown);
-    }
-    scenario = realise(sparse, net);
-    // Partial path consistency decides ORD-Horn networks over a chordal graph, so the edges
-    // fixed are consistent and their endpoints have no cycle.
-    assert(scenario && "a consistent sparse scenario whose endpoints cannot be placed");
-    if (!scenario) return std::nullopt;
+  const Verdict v = searcher.solve(want_scenario);
+  if (v != Verdict::consistent || !want_scenario) return finish(v);
+  if (budget.stop().due()) {  // the placement relates every pair: not past the deadline
+    budget.stopped();
+    return finish(Verdict::unknown);
   }
+  scenario = realise(sparse, net);
+  // Partial path consistency decides ORD-Horn networks over a chordal graph, so the edges fixed
+  // are consistent and their endpoints have no cycle.
+  assert(scenario && "a consistent sparse scenario whose endpoints cannot be placed");
+  if (!scenario) return std::nullopt;
   return finish(Verdict::consistent);
 }
 
@@ -577,13 +574,7 @@ SearchResult run(const Network& net, const SearchLimits& limits, bool want_scena
   SearchBudget budget(limits);
   const Propagation how = limits.strategy.propagation;
   if (how != Propagation::full && (how == Propagation::partial || net.size() >= 64)) {
-    if (budget.stop().due()) {
-      budget.stopped();
-      SearchResult result;
-      result.limit_reached = budget.exhausted();
-      result.network = net;
-      return result;
-    }
+    if (budget.stop().due()) return stopped_before_start(net, budget);
     const std::size_t pairs = net.size() * (net.size() - 1) / 2;
     SparseNetwork sparse(net, how == Propagation::partial ? ~std::size_t{0} : pairs / 5);
     if (sparse.size() == net.size()) {

@@ -119,14 +119,6 @@ void SparseNetwork::narrow(Network& net) const {
   for (EdgeId e = 0; e < ends_.size(); ++e) net.constrain(ends_[e].first, ends_[e].second, labels_[e]);
 }
 
-void Trail::undo_to(SparseNetwork& net, std::size_t mark) {
-  while (entries_.size() > mark) {
-    const Entry& e = entries_.back();
-    net.set(e.i, e.j, e.old);
-    entries_.pop_back();
-  }
-}
-
 void PartialPathConsistency::reset(const SparseNetwork& net) {
   if (queued_.size() < net.edge_count()) queued_.resize(net.edge_count(), 0);
 }
