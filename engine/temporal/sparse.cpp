@@ -193,14 +193,15 @@ PcOutcome PartialPathConsistency::run(SparseNetwork& net, Trail* trail) {
   std::uint64_t work = look_every;
   std::uint64_t revisions = 0, pops = 0, narrowings = 0;
   PcOutcome out;
-  // Narrows edge `e` (from x to y, x the first of the two) to `r`; false if it became empty.
+  // Narrows edge `e`, read from x to y, from `old` to `now`; false if it became empty.
   auto narrow = [&](EdgeId e, NodeId x, NodeId y, Relation old, Relation now) {
     if (now == old) return true;
     ++narrowings;
-    net.set_label(e, x < y ? now : now.converse());
+    const Relation stored = x < y ? now : now.converse();  // labels are kept from the lower end
+    net.set_label(e, stored);
     if (trail) trail->record(x, y, old);
     if (now.is_empty()) return false;
-    push(e, x < y ? now : now.converse());
+    push(e, stored);
     return true;
   };
   EdgeId e = 0;
